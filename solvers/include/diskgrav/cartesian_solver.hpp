@@ -1,0 +1,96 @@
+// Cartesian backend: the in-plane potential as the discrete convolution Phi = -q * K on the doubled
+// (Hockney zero-padded) grid by FFTW real transforms, equal to direct summation up to round-off
+// (PAPER.md 2.2). The solve reads as its steps: forward transform of the padded charges, multiply by
+// the kernel spectrum, inverse transform, extract the physical quadrant.
+#pragma once
+#include <span>
+#include <string>
+#include <vector>
+
+#include "diskgrav/fftw.hpp"
+#include "diskgrav/green_kernel.hpp"
+#include "diskgrav/gravity_solver.hpp"
+
+namespace diskgrav {
+
+enum class AccelMethod {
+  finite_difference,  // second-order central differences of Phi (one-sided at the grid edge)
+  kernel,             // convolution with the force kernel D = -grad K, sharing the forward transform
+};
+AccelMethod parse_accel(std::string_view name);  // "fd", "kernel"
+std::string_view accel_method_name(AccelMethod m);
+
+struct CartesianOptions {
+  KernelSpec kernel;
+  AccelMethod accel = AccelMethod::kernel;
+  int threads = 0;                     // 0: all cores
+  Planner planner = Planner::measure;  // FFTW planner for the solve's plans
+};
+
+class CartesianSolver final : public GravitySolver {
+ public:
+  // Plans the transforms and computes the kernel spectra once. Throws InputError for an invalid grid
+  // or when the buffers would not fit in the available memory (said before allocating).
+  CartesianSolver(const CartesianGrid& grid, const CartesianOptions& options);
+
+  // Bytes the solver will hold for this grid and options (checked against available memory).
+  static std::size_t memory_bytes(const CartesianGrid& grid, const CartesianOptions& options);
+
+  const CartesianGrid& grid() const { return grid_; }
+  const CartesianOptions& settings() const { return options_; }
+  // Seconds spent planning and computing kernel spectra in the constructor.
+  double setup_seconds() const { return setup_seconds_; }
+
+  std::string_view name() const override { return "cartesian"; }
+  std::string options() const override;
+  Sampling sampling() const override { return kernel_sampling(options_.kernel.kind); }
+
+  std::size_t cell_count() const override { return grid_.cells(); }
+  Vec2 cell_centre(std::size_t cell) const override;
+  double cell_area(std::size_t) const override { return grid_.cell_area(); }
+
+  void load_profile(const DensityField& field) override;
+  void load_grid(std::span<const double> sigma) override;
+  void deposit(const ParticleView& particles) override;
+  double loaded_mass() const override { return mass_; }
+
+  const SolveReport& solve() override;
+  const SolveReport& solve_accelerations() override;
+
+  std::span<const double> phi() const override { return phi_; }
+  std::span<const double> accel(int component) const override;
+  std::string_view accel_name(int component) const override { return component == 0 ? "gx" : "gy"; }
+  void interpolate(std::span<const Vec2> points, std::span<double> phi,
+                   std::span<Vec2> g) const override;
+
+ private:
+  // Real index of padded cell (j, i) in the in-place r2c layout (row stride 2 (nx + 1)).
+  std::size_t padded(std::size_t j, std::size_t i) const { return j * stride_ + i; }
+  // Zero the padded buffer outside the physical quadrant, then sum the loaded charges.
+  void finish_load();
+  void compute_kernel_spectra();
+  // out(k) = spectrum(k) * factor(k) over the half-complex padded spectrum; see the .cpp.
+  void multiply_potential(const double* in, double* out) const;
+  void multiply_force(int component, const double* in, double* out) const;
+  void extract(const double* from, std::vector<double>& to, bool& finite) const;
+  void differentiate_phi();
+
+  CartesianGrid grid_;
+  CartesianOptions options_;
+  int threads_ = 1;
+  std::size_t stride_ = 0;   // doubles per padded row: 2 (nx + 1)
+  std::size_t padded_rows_ = 0;  // 2 ny
+  FftwBuffer work_;          // padded charges, then their spectrum (kept for force kernels)
+  FftwBuffer product_;       // spectrum times a kernel, transformed back (kernel accel only)
+  FftwBuffer potential_spectrum_;  // (ny + 1) x (nx + 1) reals: REDFT00 of the even kernel
+  FftwBuffer force_spectrum_x_;    // (ny + 1) x (nx - 1): REDFT00 (y) x RODFT00 (x) of D_x
+  FftwBuffer force_spectrum_y_;    // (ny - 1) x (nx + 1): RODFT00 (y) x REDFT00 (x) of D_y
+  FftwPlan forward_, backward_;
+  std::vector<double> phi_, gx_, gy_;
+  double mass_ = 0;
+  double setup_seconds_ = 0;
+  bool solved_ = false;
+  SolveReport report_, accel_report_;
+};
+
+}  // namespace diskgrav

@@ -1,0 +1,32 @@
+// Cloud-in-cell (bilinear) weights on a cell-centred Cartesian grid (PAPER.md 2: particle masses to the
+// grid and forces back with the same kernel, so a particle exerts no force on itself).
+#pragma once
+#include <cstddef>
+#include <optional>
+
+#include "diskgrav/grid.hpp"
+
+namespace diskgrav {
+
+// The four cells around a point: lower-left cell (i, j) and the weights of (i, j), (i+1, j),
+// (i, j+1), (i+1, j+1) as products of (1 - fx, fx) and (1 - fy, fy).
+struct CicStencil {
+  int i = 0, j = 0;
+  double fx = 0, fy = 0;
+
+  double w00() const { return (1 - fx) * (1 - fy); }
+  double w10() const { return fx * (1 - fy); }
+  double w01() const { return (1 - fx) * fy; }
+  double w11() const { return fx * fy; }
+  // Bilinear interpolation of a field laid out a[j*nx + i].
+  double interpolate(const double* a, int nx) const {
+    const std::size_t c = static_cast<std::size_t>(j) * nx + i;
+    return w00() * a[c] + w10() * a[c + 1] + w01() * a[c + nx] + w11() * a[c + nx + 1];
+  }
+};
+
+// The stencil of (x, y), or nothing if the point lies outside the rectangle spanned by the outermost
+// cell centres (its cloud would reach past the grid).
+std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y);
+
+}  // namespace diskgrav

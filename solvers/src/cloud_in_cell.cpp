@@ -1,0 +1,23 @@
+// Cloud-in-cell stencils on the Cartesian grid.
+#include "diskgrav/cloud_in_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace diskgrav {
+
+std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y) {
+  // Position in units of cells, measured from the centre of cell (0, 0).
+  double u = (x - g.x0) / g.hx - 0.5, v = (y - g.y0) / g.hy - 0.5;
+  // A point on the outermost centre line may land a rounding error outside it: accept 1e-9 cells.
+  constexpr double slack = 1e-9;
+  if (!(u >= -slack && u <= g.nx - 1 + slack && v >= -slack && v <= g.ny - 1 + slack))
+    return std::nullopt;  // also NaN
+  u = std::clamp(u, 0.0, g.nx - 1.0);
+  v = std::clamp(v, 0.0, g.ny - 1.0);
+  // On the last centre line use the cell below with weight 1 on the upper neighbour.
+  const int i = std::min(static_cast<int>(u), g.nx - 2), j = std::min(static_cast<int>(v), g.ny - 2);
+  return CicStencil{i, j, u - i, v - j};
+}
+
+}  // namespace diskgrav

@@ -1,0 +1,138 @@
+// The FFTW layer: planner flags by name, buffers, threads, wisdom, and the bare-pair reference timing.
+#include "diskgrav/fftw.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "diskgrav/error.hpp"
+
+namespace diskgrav {
+
+namespace {
+std::mutex& planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+bool& wisdom_changed() {
+  static bool changed = false;
+  return changed;
+}
+}  // namespace
+
+Planner parse_planner(std::string_view name) {
+  for (Planner p : {Planner::estimate, Planner::measure, Planner::patient, Planner::exhaustive,
+                    Planner::wisdom_only})
+    if (planner_name(p) == name) return p;
+  throw InputError("unknown FFTW planner '" + std::string(name) +
+                   "' (known: estimate, measure, patient, exhaustive, wisdom-only)");
+}
+
+std::string_view planner_name(Planner p) {
+  switch (p) {
+    case Planner::estimate: return "estimate";
+    case Planner::measure: return "measure";
+    case Planner::patient: return "patient";
+    case Planner::exhaustive: return "exhaustive";
+    case Planner::wisdom_only: return "wisdom-only";
+  }
+  return "?";
+}
+
+unsigned planner_flags(Planner p) {
+  switch (p) {
+    case Planner::estimate: return FFTW_ESTIMATE;
+    case Planner::measure: return FFTW_MEASURE;
+    case Planner::patient: return FFTW_PATIENT;
+    case Planner::exhaustive: return FFTW_EXHAUSTIVE;
+    case Planner::wisdom_only: return FFTW_WISDOM_ONLY;
+  }
+  return FFTW_ESTIMATE;
+}
+
+FftwBuffer::FftwBuffer(std::size_t count)
+    : data_(static_cast<double*>(fftw_malloc(sizeof(double) * std::max<std::size_t>(count, 1)))),
+      size_(count) {
+  if (!data_) throw InputError("out of memory allocating " + std::to_string(count * 8) + " bytes");
+  std::fill_n(data_.get(), count, 0.0);
+}
+
+Fftw::PlannerLock::PlannerLock(int threads) : lock_(planner_mutex()) {
+  static const bool initialised = [] {
+    fftw_init_threads();
+    return true;
+  }();
+  (void)initialised;
+  load_wisdom();
+  fftw_plan_with_nthreads(resolve_threads(threads));
+  wisdom_changed() = true;
+}
+
+int Fftw::resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  return std::max(1, omp_get_max_threads());
+}
+
+std::filesystem::path Fftw::wisdom_path() {
+  if (const char* p = std::getenv("DISKGRAV_WISDOM"); p && *p) return p;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::filesystem::path(x) / "diskgrav" / "fftw.wisdom";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".cache" / "diskgrav" / "fftw.wisdom";
+  return "fftw.wisdom";
+}
+
+void Fftw::load_wisdom() {
+  static const bool loaded = [] {
+    const auto path = wisdom_path();
+    if (std::filesystem::exists(path)) fftw_import_wisdom_from_filename(path.c_str());
+    return true;
+  }();
+  (void)loaded;
+}
+
+void Fftw::save_wisdom() {
+  std::lock_guard lock(planner_mutex());
+  if (!wisdom_changed()) return;
+  const auto path = wisdom_path();
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  // Atomic: write beside, then rename, so a concurrent reader never sees half a wisdom file.
+  const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  if (fftw_export_wisdom_to_filename(tmp.c_str())) std::filesystem::rename(tmp, path, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+  wisdom_changed() = false;
+}
+
+std::string Fftw::version() { return fftw_version; }
+
+double time_fftw_pair(int nx, int ny, Planner planner, int threads, int repeats) {
+  const std::size_t nxc = static_cast<std::size_t>(nx / 2 + 1);
+  FftwBuffer buf(static_cast<std::size_t>(ny) * 2 * nxc);
+  FftwPlan r2c, c2r;
+  {
+    Fftw::PlannerLock lock(threads);
+    r2c = FftwPlan(fftw_plan_dft_r2c_2d(ny, nx, buf.data(), buf.complex(), planner_flags(planner)));
+    c2r = FftwPlan(fftw_plan_dft_c2r_2d(ny, nx, buf.complex(), buf.data(), planner_flags(planner)));
+  }
+  if (!r2c || !c2r) throw InputError("FFTW could not plan the reference pair (wisdom-only without wisdom?)");
+  std::vector<double> seconds;
+  for (int r = 0; r <= repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r2c.execute();
+    c2r.execute();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (r > 0) seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+  }
+  std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+}  // namespace diskgrav

@@ -1,0 +1,368 @@
+// H5File: RAII over the HDF5 C library for float64/int64 datasets and scalar root attributes, with
+// one-line InputErrors that name the file and the object.
+#include "diskgrav/h5_file.hpp"
+
+#include <hdf5.h>
+
+#include <fstream>
+#include <functional>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+#include "diskgrav/error.hpp"
+
+namespace diskgrav {
+
+static_assert(sizeof(long long) >= sizeof(hid_t), "H5File stores an hid_t in a long long");
+
+namespace {
+
+// HDF5 prints its whole error stack to stderr by default; we report every failure ourselves in one
+// line, so the automatic printing is switched off once, before the first call that could fail.
+void silence_hdf5_errors() {
+  static const bool silenced = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)silenced;
+}
+
+// Owns one HDF5 identifier (dataset, dataspace, datatype, attribute, property list) and closes it
+// with the matching H5?close, so every early return or throw below releases what it opened.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), closer_(other.closer_) {}
+  Handle& operator=(Handle&&) = delete;
+  ~Handle() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+std::size_t product(const std::vector<std::size_t>& shape) {
+  return std::accumulate(shape.begin(), shape.end(), std::size_t{1}, std::multiplies<>());
+}
+
+// "FILE: dataset '/NAME'" / "FILE: attribute 'NAME'": the subject of every message below.
+std::string dataset_label(const std::string& name) {
+  return "dataset '" + (name.starts_with('/') ? name : "/" + name) + "'";
+}
+std::string attribute_label(const std::string& name) { return "attribute '" + name + "'"; }
+
+const char* class_name(H5T_class_t cls) {
+  switch (cls) {
+    case H5T_INTEGER: return "integer";
+    case H5T_FLOAT: return "float";
+    case H5T_STRING: return "string";
+    case H5T_BITFIELD: return "bitfield";
+    case H5T_OPAQUE: return "opaque";
+    case H5T_COMPOUND: return "compound";
+    case H5T_REFERENCE: return "reference";
+    case H5T_ENUM: return "enum";
+    case H5T_VLEN: return "variable-length sequence";
+    case H5T_ARRAY: return "array";
+    default: return "unknown type";
+  }
+}
+
+bool is_numeric(H5T_class_t cls) { return cls == H5T_INTEGER || cls == H5T_FLOAT; }
+
+// The type stored in the file (little-endian, as h5py and most writers do) and the native type in
+// memory, per C++ element type.
+template <typename T>
+struct H5Types;
+template <>
+struct H5Types<double> {
+  static hid_t file() { return H5T_IEEE_F64LE; }
+  static hid_t memory() { return H5T_NATIVE_DOUBLE; }
+};
+template <>
+struct H5Types<std::int64_t> {
+  static hid_t file() { return H5T_STD_I64LE; }
+  static hid_t memory() { return H5T_NATIVE_INT64; }
+};
+
+// A variable-length string type; UTF-8 is what we write, and what h5py reads back as a Python str.
+Handle variable_string_type(H5T_cset_t cset = H5T_CSET_UTF8) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), cset);
+  return type;
+}
+
+// Reads a numeric dataset of the given rank as float64 (HDF5 converts integer and float32 data on
+// reading) and stores its dimensions in *shape.
+std::vector<double> read_float64(hid_t file, const std::string& file_name, const std::string& name,
+                                 int rank, std::vector<std::size_t>* shape) {
+  const std::string what = file_name + ": " + dataset_label(name);
+  // H5Lexists fails (< 0) rather than answering false when an intermediate group is missing.
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    throw InputError(file_name + ": missing " + dataset_label(name));
+  Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!dataset.valid()) throw InputError(what + " is not a dataset");
+
+  Handle type(H5Dget_type(dataset.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (!is_numeric(cls))
+    throw InputError(what + " is not numeric (stored as " + class_name(cls) + ")");
+
+  Handle space(H5Dget_space(dataset.get()), H5Sclose);
+  const int stored_rank = H5Sget_simple_extent_ndims(space.get());
+  if (stored_rank != rank)
+    throw InputError(what + " has rank " + std::to_string(stored_rank) + ", expected " +
+                     std::to_string(rank));
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  shape->assign(dims.begin(), dims.end());
+
+  std::vector<double> data(product(*shape));
+  if (!data.empty() && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                               data.data()) < 0)
+    throw InputError(what + " cannot be read as float64");
+  return data;
+}
+
+// Writes a new dataset (contiguous: no chunking or compression); parent groups are created as needed.
+template <typename T>
+void write_dataset(hid_t file, const std::string& file_name, const std::string& name,
+                   std::span<const T> data, const std::vector<std::size_t>& shape) {
+  const std::string what = file_name + ": " + dataset_label(name);
+  if (shape.empty()) throw std::invalid_argument(what + ": shape has no dimensions");
+  const std::size_t count = product(shape);
+  if (count != data.size())
+    throw std::invalid_argument(what + ": " + std::to_string(data.size()) +
+                                " values do not fill a shape of " + std::to_string(count));
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0)
+    throw std::invalid_argument(what + " already exists");
+
+  const std::vector<hsize_t> dims(shape.begin(), shape.end());
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle link_props(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(link_props.get(), 1);
+  Handle dataset(H5Dcreate2(file, name.c_str(), H5Types<T>::file(), space.get(), link_props.get(),
+                            H5P_DEFAULT, H5P_DEFAULT),
+                 H5Dclose);
+  if (!dataset.valid()) throw std::runtime_error(what + " cannot be created");
+  if (count > 0 && H5Dwrite(dataset.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                            data.data()) < 0)
+    throw std::runtime_error(what + " cannot be written");
+}
+
+// A root attribute opened for reading: the one place that checks it exists and holds one value, and
+// (require) that its stored type is one the caller accepts.
+struct OpenAttribute {
+  Handle attribute;
+  Handle type;
+  H5T_class_t cls;
+  std::string what;  // "FILE: attribute 'NAME'"
+
+  // Throws "FILE: attribute 'NAME' is not EXPECTED (stored as CLASS)" unless accepted.
+  void require(bool accepted, const char* expected) const {
+    if (!accepted)
+      throw InputError(what + " is not " + expected + " (stored as " + class_name(cls) + ")");
+  }
+  // Reads the value as mem_type into *value (HDF5 converts between numeric types).
+  void read(hid_t mem_type, void* value) const {
+    if (H5Aread(attribute.get(), mem_type, value) < 0) throw InputError(what + " cannot be read");
+  }
+};
+
+OpenAttribute open_attribute(hid_t file, const std::string& file_name, const std::string& name) {
+  std::string what = file_name + ": " + attribute_label(name);
+  if (H5Aexists_by_name(file, "/", name.c_str(), H5P_DEFAULT) <= 0)
+    throw InputError(file_name + ": missing " + attribute_label(name));
+  Handle attribute(H5Aopen_by_name(file, "/", name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attribute.valid()) throw InputError(what + " cannot be opened");
+  Handle space(H5Aget_space(attribute.get()), H5Sclose);
+  const hssize_t values = H5Sget_simple_extent_npoints(space.get());
+  if (values != 1)
+    throw InputError(what + " holds " + std::to_string(values) + " values, expected one");
+  Handle type(H5Aget_type(attribute.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  return {std::move(attribute), std::move(type), cls, std::move(what)};
+}
+
+// Replaces any attribute of the same name, so a writer can update a value (e.g. "seconds").
+void write_attribute(hid_t file, const std::string& file_name, const std::string& name,
+                     hid_t file_type, hid_t mem_type, const void* value) {
+  if (H5Aexists_by_name(file, "/", name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(file, "/", name.c_str(), H5P_DEFAULT);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attribute(H5Acreate_by_name(file, "/", name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                   H5Aclose);
+  if (!attribute.valid() || H5Awrite(attribute.get(), mem_type, value) < 0)
+    throw std::runtime_error(file_name + ": " + attribute_label(name) + " cannot be written");
+}
+
+}  // namespace
+
+// --- opening and closing ---------------------------------------------------------------------------
+
+H5File::H5File(long long id, std::filesystem::path path) : id_(id), path_(std::move(path)) {}
+
+H5File H5File::open_read(const std::filesystem::path& path) {
+  silence_hdf5_errors();
+  // HDF5 says only "unable to open file"; tell the user which of the usual reasons it is.
+  const std::string failed = path.string() + ": cannot open as HDF5";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(failed + " (no such file)");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(failed + " (it is a folder)");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) {
+    const bool readable = std::ifstream(path).is_open();
+    throw InputError(failed + (readable ? " (not an HDF5 file)" : " (not readable)"));
+  }
+  return H5File(id, path);
+}
+
+H5File H5File::create(const std::filesystem::path& path) {
+  silence_hdf5_errors();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw InputError(path.string() + ": cannot create HDF5 file");
+  return H5File(id, path);
+}
+
+H5File::H5File(H5File&& other) noexcept
+    : id_(std::exchange(other.id_, -1)), path_(std::move(other.path_)) {}
+
+H5File& H5File::operator=(H5File&& other) noexcept {
+  if (this != &other) {
+    if (id_ >= 0) H5Fclose(id_);
+    id_ = std::exchange(other.id_, -1);
+    path_ = std::move(other.path_);
+  }
+  return *this;
+}
+
+// Quiet: a destructor cannot report; callers who need to know that the data reached the file call
+// close().
+H5File::~H5File() {
+  if (id_ >= 0) H5Fclose(id_);
+}
+
+void H5File::close() {
+  require_open();
+  if (H5Fclose(std::exchange(id_, -1)) < 0)
+    throw std::runtime_error(path_.string() + ": cannot close HDF5 file (data may not be written)");
+}
+
+void H5File::require_open() const {
+  if (id_ < 0) throw std::logic_error("H5File '" + path_.string() + "' used after close() or a move");
+}
+
+// --- datasets --------------------------------------------------------------------------------------
+
+bool H5File::has_dataset(const std::string& name) const {
+  require_open();
+  if (H5Lexists(id_, name.c_str(), H5P_DEFAULT) <= 0) return false;
+  const Handle object(H5Oopen(id_, name.c_str(), H5P_DEFAULT), H5Oclose);
+  return object.valid() && H5Iget_type(object.get()) == H5I_DATASET;
+}
+
+std::vector<double> H5File::read_1d(const std::string& name) const {
+  require_open();
+  std::vector<std::size_t> shape;
+  return read_float64(id_, path_.string(), name, 1, &shape);
+}
+
+Array2D H5File::read_2d(const std::string& name) const {
+  require_open();
+  std::vector<std::size_t> shape;
+  Array2D array;
+  array.data = read_float64(id_, path_.string(), name, 2, &shape);
+  array.rows = shape[0];
+  array.cols = shape[1];
+  return array;
+}
+
+void H5File::write(const std::string& name, std::span<const double> data,
+                   std::vector<std::size_t> shape) {
+  require_open();
+  write_dataset(id_, path_.string(), name, data, shape);
+}
+
+void H5File::write(const std::string& name, std::span<const std::int64_t> data,
+                   std::vector<std::size_t> shape) {
+  require_open();
+  write_dataset(id_, path_.string(), name, data, shape);
+}
+
+// --- root attributes -------------------------------------------------------------------------------
+
+bool H5File::has_attribute(const std::string& name) const {
+  require_open();
+  return H5Aexists_by_name(id_, "/", name.c_str(), H5P_DEFAULT) > 0;
+}
+
+double H5File::read_double(const std::string& name) const {
+  require_open();
+  const OpenAttribute a = open_attribute(id_, path_.string(), name);
+  a.require(is_numeric(a.cls), "a number");
+  double value = 0;
+  a.read(H5T_NATIVE_DOUBLE, &value);
+  return value;
+}
+
+std::int64_t H5File::read_int(const std::string& name) const {
+  require_open();
+  const OpenAttribute a = open_attribute(id_, path_.string(), name);
+  // A float is refused rather than truncated: a count stored as 2.5 is a malformed file.
+  a.require(a.cls == H5T_INTEGER, "an integer");
+  std::int64_t value = 0;
+  a.read(H5T_NATIVE_INT64, &value);
+  return value;
+}
+
+std::string H5File::read_string(const std::string& name) const {
+  require_open();
+  const OpenAttribute a = open_attribute(id_, path_.string(), name);
+  a.require(a.cls == H5T_STRING, "a string");
+
+  if (H5Tis_variable_str(a.type.get()) > 0) {
+    // Variable-length (h5py's default for str): HDF5 allocates the characters, we free them.
+    const Handle mem_type = variable_string_type(H5Tget_cset(a.type.get()));
+    char* text = nullptr;
+    a.read(mem_type.get(), &text);
+    std::string value = text ? text : "";
+    H5free_memory(text);
+    return value;
+  }
+  // Fixed-length (h5py's numpy.bytes_, Fortran and IDL writers): null-terminated, null- or
+  // space-padded within the stored size.
+  const std::size_t size = H5Tget_size(a.type.get());
+  std::string value(size, '\0');
+  if (size > 0) a.read(a.type.get(), value.data());
+  value.resize(std::min(value.find('\0'), size));
+  if (H5Tget_strpad(a.type.get()) == H5T_STR_SPACEPAD) value.erase(value.find_last_not_of(' ') + 1);
+  return value;
+}
+
+void H5File::attribute(const std::string& name, double value) {
+  require_open();
+  write_attribute(id_, path_.string(), name, H5Types<double>::file(), H5Types<double>::memory(),
+                  &value);
+}
+
+void H5File::attribute(const std::string& name, std::int64_t value) {
+  require_open();
+  write_attribute(id_, path_.string(), name, H5Types<std::int64_t>::file(),
+                  H5Types<std::int64_t>::memory(), &value);
+}
+
+void H5File::attribute(const std::string& name, const std::string& value) {
+  require_open();
+  const Handle type = variable_string_type();
+  const char* text = value.c_str();  // a variable-length string is passed as its char* pointer
+  write_attribute(id_, path_.string(), name, type.get(), type.get(), &text);
+}
+
+}  // namespace diskgrav

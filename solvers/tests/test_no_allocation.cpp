@@ -1,0 +1,103 @@
+// The second and later solves allocate no heap memory: malloc and friends are interposed in this test
+// executable (glibc resolves the library's and FFTW's calls to them here too) and counted while armed.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+
+#include "diskgrav/cartesian_solver.hpp"
+
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void* __libc_memalign(std::size_t, std::size_t);
+
+namespace {
+std::atomic<bool> armed{false};
+std::atomic<long> allocations{0};
+void count() {
+  if (armed.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t n) {
+  count();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t s) {
+  count();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, std::size_t n) {
+  count();
+  return __libc_realloc(p, n);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t n) {
+  count();
+  *out = __libc_memalign(align, n);
+  return *out ? 0 : 12;
+}
+void* memalign(std::size_t align, std::size_t n) {  // what fftw_malloc calls
+  count();
+  return __libc_memalign(align, n);
+}
+void* aligned_alloc(std::size_t align, std::size_t n) {
+  count();
+  return __libc_memalign(align, n);
+}
+}
+
+namespace diskgrav {
+namespace {
+
+class Solves : public ::testing::TestWithParam<AccelMethod> {};
+
+TEST_P(Solves, SecondAndLaterSolvesAllocateNothing) {
+  const CartesianGrid g = CartesianGrid::square(64, 1.0);
+  CartesianOptions o;
+  o.planner = Planner::estimate;
+  o.accel = GetParam();
+  o.threads = 2;
+  CartesianSolver solver(g, o);
+  std::vector<double> sigma(g.cells());
+  for (std::size_t c = 0; c < sigma.size(); ++c) sigma[c] = 1.0 + std::sin(0.1 * c);
+  const double x[] = {0.1, -0.2}, y[] = {0.3, 0.05}, m[] = {0.5, 0.25};
+  // Warm-up: thread pools and lazily created state exist after the first solve.
+  solver.load_grid(sigma);
+  solver.solve();
+  solver.solve_accelerations();
+
+  // Armed: counts allocations from now on.
+  allocations = 0;
+  armed = true;
+  for (int rep = 0; rep < 3; ++rep) {
+    solver.load_grid(sigma);
+    solver.solve();
+    solver.solve_accelerations();
+    solver.deposit({x, y, m});
+    solver.solve();
+    solver.solve_accelerations();
+  }
+  armed = false;
+  EXPECT_EQ(allocations.load(), 0);
+}
+
+// The counter itself works, also for allocations made inside FFTW (so the test above can fail).
+TEST(Solves, CounterSeesAnAllocation) {
+  allocations = 0;
+  armed = true;
+  void* volatile p = std::malloc(100);
+  void* volatile q = fftw_malloc(100);
+  armed = false;
+  std::free(p);
+  fftw_free(q);
+  EXPECT_EQ(allocations.load(), 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Accel, Solves, ::testing::Values(AccelMethod::finite_difference, AccelMethod::kernel),
+                         [](const auto& info) { return info.param == AccelMethod::kernel ? "kernel" : "fd"; });
+
+}  // namespace
+}  // namespace diskgrav

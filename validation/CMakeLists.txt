@@ -1,0 +1,34 @@
+# validation/: analytic disks, direct summation, the accuracy harness, and the `diskgrav` program.
+
+add_library(diskgrav_validation
+  src/analytic_disk.cpp
+  src/direct_sum.cpp
+  src/accuracy.cpp
+)
+add_library(diskgrav::validation ALIAS diskgrav_validation)
+set_target_properties(diskgrav_validation PROPERTIES EXPORT_NAME validation OUTPUT_NAME diskgrav_validation)
+target_include_directories(diskgrav_validation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(diskgrav_validation PUBLIC diskgrav_solvers nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_compile_options(diskgrav_validation PRIVATE -Wall -Wextra)
+
+add_executable(diskgrav
+  src/main.cpp
+  src/potential_command.cpp
+  src/accuracy_command.cpp
+)
+target_link_libraries(diskgrav PRIVATE diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
+target_compile_options(diskgrav PRIVATE -Wall -Wextra)
+
+if(DISKGRAV_TESTS)
+  diskgrav_add_gtest(validation_tests
+    SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp
+    LIBS diskgrav_validation diskgrav_solvers)
+  # The command line end to end: bad inputs, atomic output, an independent direct sum.
+  add_test(NAME cli_bad_input
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:diskgrav>)
+  add_test(NAME cli_potential_equals_direct_sum
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
+  set_tests_properties(cli_bad_input cli_potential_equals_direct_sum PROPERTIES TIMEOUT 120)
+endif()
