@@ -27,8 +27,11 @@ if(DISKGRAV_TESTS)
     LIBS diskgrav_validation diskgrav_solvers)
   # The command line end to end: bad inputs, atomic output, an independent direct sum.
   add_test(NAME cli_bad_input
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:diskgrav>)
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.py $<TARGET_FILE:diskgrav>)
   add_test(NAME cli_potential_equals_direct_sum
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
   set_tests_properties(cli_bad_input cli_potential_equals_direct_sum PROPERTIES TIMEOUT 120)
+endif()
+if(DISKGRAV_TESTS)
+  target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
 endif()

@@ -49,8 +49,10 @@ AtomicOutput::AtomicOutput(std::filesystem::path final_path) : final_(std::move(
 
   // Same folder, so rename() is atomic (one file system); the PID keeps concurrent runs apart, and
   // the leading dot keeps the half-written file out of plain `ls` and shell globs.
-  temp_ = final_.parent_path() /
-          ("." + final_.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::string temp_name = ".";  // appended in steps: GCC 12 -O3 misreports "." + string (-Wrestrict)
+  temp_name += final_.filename().string();
+  temp_name += ".tmp." + std::to_string(::getpid());
+  temp_ = final_.parent_path() / temp_name;
 }
 
 AtomicOutput::~AtomicOutput() {

@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <numeric>
@@ -98,35 +99,54 @@ Handle variable_string_type(H5T_cset_t cset = H5T_CSET_UTF8) {
   return type;
 }
 
-// Reads a numeric dataset of the given rank as float64 (HDF5 converts integer and float32 data on
-// reading) and stores its dimensions in *shape.
-std::vector<double> read_float64(hid_t file, const std::string& file_name, const std::string& name,
-                                 int rank, std::vector<std::size_t>* shape) {
-  const std::string what = file_name + ": " + dataset_label(name);
+// Whether the file carries the HDF5 signature (so it is one, but HDF5 could not open it).
+bool has_hdf5_signature(const std::filesystem::path& path) {
+#if H5_VERSION_GE(1, 12, 0)
+  return H5Fis_accessible(path.c_str(), H5P_DEFAULT) > 0;
+#else
+  return H5Fis_hdf5(path.c_str()) > 0;
+#endif
+}
+
+// A dataset opened for reading, with its dimensions: the one place that checks it exists.
+struct OpenDataset {
+  Handle dataset;
+  std::vector<std::size_t> shape;
+  std::string what;  // "FILE: dataset '/NAME'"
+};
+
+OpenDataset open_dataset(hid_t file, const std::string& file_name, const std::string& name) {
+  std::string what = file_name + ": " + dataset_label(name);
   // H5Lexists fails (< 0) rather than answering false when an intermediate group is missing.
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
     throw InputError(file_name + ": missing " + dataset_label(name));
   Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) throw InputError(what + " is not a dataset");
-
-  Handle type(H5Dget_type(dataset.get()), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(type.get());
-  if (!is_numeric(cls))
-    throw InputError(what + " is not numeric (stored as " + class_name(cls) + ")");
-
   Handle space(H5Dget_space(dataset.get()), H5Sclose);
-  const int stored_rank = H5Sget_simple_extent_ndims(space.get());
-  if (stored_rank != rank)
-    throw InputError(what + " has rank " + std::to_string(stored_rank) + ", expected " +
-                     std::to_string(rank));
+  const int rank = std::max(0, H5Sget_simple_extent_ndims(space.get()));  // 0: scalar or null
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-  shape->assign(dims.begin(), dims.end());
+  return {std::move(dataset), std::vector<std::size_t>(dims.begin(), dims.end()), std::move(what)};
+}
 
-  std::vector<double> data(product(*shape));
-  if (!data.empty() && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+// Reads a numeric dataset of the given rank as float64 (HDF5 converts integer and float32 data on
+// reading) and stores its dimensions in *shape.
+std::vector<double> read_float64(hid_t file, const std::string& file_name, const std::string& name,
+                                 std::size_t rank, std::vector<std::size_t>* shape) {
+  const OpenDataset d = open_dataset(file, file_name, name);
+  Handle type(H5Dget_type(d.dataset.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (!is_numeric(cls))
+    throw InputError(d.what + " is not numeric (stored as " + class_name(cls) + ")");
+  if (d.shape.size() != rank)
+    throw InputError(d.what + " has rank " + std::to_string(d.shape.size()) + ", expected " +
+                     std::to_string(rank));
+  *shape = d.shape;
+
+  std::vector<double> data(product(d.shape));
+  if (!data.empty() && H5Dread(d.dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                data.data()) < 0)
-    throw InputError(what + " cannot be read as float64");
+    throw InputError(d.what + " cannot be read as float64");
   return data;
 }
 
@@ -218,8 +238,10 @@ H5File H5File::open_read(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(failed + " (it is a folder)");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) {
-    const bool readable = std::ifstream(path).is_open();
-    throw InputError(failed + (readable ? " (not an HDF5 file)" : " (not readable)"));
+    if (!std::ifstream(path).is_open()) throw InputError(failed + " (not readable)");
+    if (!has_hdf5_signature(path)) throw InputError(failed + " (not an HDF5 file)");
+    // E.g. a truncated file, or a file system without the locks HDF5 1.10+ takes by default.
+    throw InputError(failed + " (damaged, or locking failed: try HDF5_USE_FILE_LOCKING=FALSE)");
   }
   return H5File(id, path);
 }
@@ -266,6 +288,11 @@ bool H5File::has_dataset(const std::string& name) const {
   if (H5Lexists(id_, name.c_str(), H5P_DEFAULT) <= 0) return false;
   const Handle object(H5Oopen(id_, name.c_str(), H5P_DEFAULT), H5Oclose);
   return object.valid() && H5Iget_type(object.get()) == H5I_DATASET;
+}
+
+std::vector<std::size_t> H5File::shape(const std::string& name) const {
+  require_open();
+  return open_dataset(id_, path_.string(), name).shape;
 }
 
 std::vector<double> H5File::read_1d(const std::string& name) const {

@@ -103,6 +103,10 @@ TEST_F(H5RoundTrip, Float64DatasetsOneAndTwoDimensionalExact) {
   EXPECT_FALSE(file.has_dataset("/phi"));
   EXPECT_FALSE(file.has_dataset("/no/such/group"));
 
+  EXPECT_EQ(file.shape("/sigma"), (std::vector<std::size_t>{3, 4}));
+  EXPECT_EQ(file.shape("x"), (std::vector<std::size_t>{line.size()}));
+  EXPECT_EQ(file.shape("/empty"), (std::vector<std::size_t>{0}));
+
   const std::vector<double> line_back = file.read_1d("/x");
   EXPECT_EQ(line_back, line);
   EXPECT_TRUE(std::signbit(line_back[1])) << "-0.0 must keep its sign";
@@ -199,6 +203,12 @@ TEST_F(H5Errors, NotAnHdf5FileOrAFolder) {
   expect_error<InputError>([&] { H5File::open_read(at("in.h5")); },
                            at("in.h5").string() + ": cannot open as HDF5 (not an HDF5 file)");
   expect_error<InputError>([&] { H5File::open_read(dir_); }, "(it is a folder)");
+
+  { H5File::create(at("whole.h5")).write("/x", std::vector<double>(1000, 1.0), {1000}); }
+  const std::string whole = read_text(at("whole.h5"));
+  write_text(at("truncated.h5"), whole.substr(0, whole.size() / 2));
+  expect_error<InputError>([&] { H5File::open_read(at("truncated.h5")); },
+                           at("truncated.h5").string() + ": cannot open as HDF5 (damaged");
 }
 
 TEST_F(H5Errors, CreateInMissingFolder) {
@@ -216,6 +226,7 @@ TEST_F(H5Errors, MissingDatasetAndWrongRank) {
   const std::string name = at("in.h5").string();
   expect_error<InputError>([&] { file.read_2d("/sigma"); }, name + ": missing dataset '/sigma'");
   expect_error<InputError>([&] { file.read_1d("sigma"); }, name + ": missing dataset '/sigma'");
+  expect_error<InputError>([&] { file.shape("/sigma"); }, name + ": missing dataset '/sigma'");
   expect_error<InputError>([&] { file.read_2d("/x"); },
                            name + ": dataset '/x' has rank 1, expected 2");
   expect_error<InputError>([&] { file.read_1d("/sigma2"); },

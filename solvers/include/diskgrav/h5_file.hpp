@@ -31,6 +31,9 @@ class H5File {
   const std::filesystem::path& path() const { return path_; }
 
   bool has_dataset(const std::string& name) const;
+  // Dimensions of a dataset, without reading it (e.g. to refuse a grid too large for memory first);
+  // throws InputError on a missing dataset.
+  std::vector<std::size_t> shape(const std::string& name) const;
   // float64 dataset of rank 1 / rank 2; throws InputError on missing dataset or wrong rank.
   std::vector<double> read_1d(const std::string& name) const;
   Array2D read_2d(const std::string& name) const;

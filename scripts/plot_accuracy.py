@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""Speed-versus-accuracy chart of `diskgrav accuracy` JSON: one panel per disk, x = solve seconds,
+y = relative L2 error of Phi, one line per kernel with a point per resolution (labelled with n).
+Usage: plot_accuracy.py accuracy.json accuracy.png"""
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+src, dst = sys.argv[1], sys.argv[2]
+doc = json.load(open(src))
+rows = doc["rows"]
+disks = list(dict.fromkeys(r["disk"] for r in rows))
+kernels = list(dict.fromkeys(r["kernel"] for r in rows))
+cols = min(4, len(disks))
+nrows = math.ceil(len(disks) / cols)
+fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.6 * nrows), squeeze=False)
+colors = dict(zip(kernels, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+for ax, disk in zip(axes.flat, disks):
+    for k in kernels:
+        pts = sorted((r["n"], r["solve_seconds"], r["phi_l2"]) for r in rows if r["disk"] == disk and r["kernel"] == k)
+        if not pts:
+            continue
+        ax.loglog([p[1] for p in pts], [p[2] for p in pts], "o-", color=colors[k], label=k, ms=4)
+        for n, t, e in pts:
+            ax.annotate(str(n), (t, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
+    ax.set_title(disk, fontsize=10)
+    ax.set_xlabel("solve seconds (potential)")
+    ax.set_ylabel("relative L2 error of Phi")
+    ax.grid(True, which="both", alpha=0.3)
+for ax in list(axes.flat)[len(disks):]:
+    ax.axis("off")
+axes.flat[0].legend(fontsize=7)
+prov = doc.get("provenance", {})
+fig.suptitle(f"Cartesian convolution: speed vs accuracy ({prov.get('threads', '?')} threads, "
+             f"{prov.get('cpu_model', '')}, commit {str(prov.get('git_commit', ''))[:10]})", fontsize=9)
+fig.tight_layout()
+fig.savefig(dst + ".tmp.png", dpi=120)
+import os  # noqa: E402
+
+os.replace(dst + ".tmp.png", dst)

@@ -1,0 +1,67 @@
+// The accuracy harness: a solver against an analytic disk's exact potential and acceleration on the
+// same cells, error statistics, observed orders between resolutions, and the result table.
+#pragma once
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "diskgrav/analytic_disk.hpp"
+#include "diskgrav/cartesian_solver.hpp"
+
+namespace diskgrav {
+
+struct ErrorStats {
+  double phi_l2 = 0;   // ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells
+  double phi_max = 0;  // max |Phi - Phi_exact| / max |Phi_exact|
+  // |g - g_exact| / |g_exact| over the cells inside the disk (sigma > 0 at the centre): percentiles.
+  double g_p50 = 0, g_p90 = 0, g_p99 = 0, g_max = 0;
+  std::size_t force_cells = 0;
+};
+
+// The exact answer on a grid's cells, with the density in both samplings.
+struct Reference {
+  std::vector<double> phi;
+  std::vector<Vec2> g;
+  std::vector<char> in_disk;            // sigma > 0 at the cell centre
+  std::vector<double> sigma_point, sigma_average;
+};
+
+// For the `softened` kernel the reference is the disk seen at height eps, Phi(x, y, eps) (disks with
+// phi3d only; g by a fourth-order difference of it); otherwise the in-plane Phi and g.
+Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& grid, double softening = 0);
+bool has_reference(const AnalyticDisk& disk, KernelKind kernel);
+
+ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
+                          std::span<const double> gy, const Reference& ref);
+
+struct AccuracyConfig {
+  std::vector<std::string> disks;
+  std::vector<std::string> kernels;
+  std::vector<int> ns;
+  AccelMethod accel = AccelMethod::kernel;
+  double softening = 0.02;  // for the `softened` kernel
+  int threads = 0;
+  Planner planner = Planner::measure;
+};
+
+struct AccuracyRow {
+  std::string disk, kernel, sampling, accel;
+  int n = 0;
+  double h = 0;
+  ErrorStats err;
+  double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
+  double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;
+  double fftw_pair_seconds = 0;  // bare r2c + c2r pair on the padded grid, same process
+  double mass_outside = 0;       // fraction of the disk's mass the grid misses
+};
+
+// Runs every disk x kernel x n (skipping pairs without a reference, e.g. `softened` on a disk with no
+// off-plane potential). `progress` gets one line per finished row.
+std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& config,
+                                      const std::function<void(const AccuracyRow&)>& progress = {});
+std::string markdown_table(const std::vector<AccuracyRow>& rows);
+nlohmann::json to_json(const std::vector<AccuracyRow>& rows);
+
+}  // namespace diskgrav

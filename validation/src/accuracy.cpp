@@ -1,0 +1,198 @@
+// The accuracy harness: exact references on the cells, error statistics, orders, tables.
+#include "diskgrav/accuracy.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "diskgrav/error.hpp"
+
+namespace diskgrav {
+
+namespace {
+
+double percentile(std::vector<double>& v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size())) - (p > 0));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+// -grad of f(x, y) by fourth-order central differences with step d.
+template <class F>
+Vec2 minus_gradient(F f, double x, double y, double d) {
+  auto diff = [&](double ex, double ey) {
+    return (-f(x + 2 * ex, y + 2 * ey) + 8 * f(x + ex, y + ey) - 8 * f(x - ex, y - ey) +
+            f(x - 2 * ex, y - 2 * ey)) / (12 * d);
+  };
+  return {-diff(d, 0), -diff(0, d)};
+}
+
+double order(double coarse, double fine) {
+  if (!(coarse > 0 && fine > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return std::log2(coarse / fine);
+}
+
+}  // namespace
+
+bool has_reference(const AnalyticDisk& disk, KernelKind kernel) {
+  if (!disk.has_potential()) return false;
+  if (kernel != KernelKind::softened) return true;
+  try {
+    (void)disk.phi3d(0.1, 0.1, 0.1);
+    return true;
+  } catch (const std::logic_error&) {
+    return false;
+  }
+}
+
+Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double softening) {
+  Reference ref;
+  const std::size_t cells = g.cells();
+  ref.phi.resize(cells);
+  ref.g.resize(cells);
+  ref.in_disk.resize(cells);
+  ref.sigma_point.resize(cells);
+  ref.sigma_average.resize(cells);
+  const double step = 1e-3 * std::max(softening, std::min(g.hx, g.hy));
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
+      const double x = g.xc(i), y = g.yc(j);
+      if (softening > 0) {
+        auto at_height = [&](double px, double py) { return disk.phi3d(px, py, softening); };
+        ref.phi[c] = at_height(x, y);
+        ref.g[c] = minus_gradient(at_height, x, y, step);
+      } else {
+        ref.phi[c] = disk.phi(x, y);
+        ref.g[c] = disk.accel(x, y);
+      }
+      ref.sigma_point[c] = disk.sigma(x, y);
+      ref.in_disk[c] = ref.sigma_point[c] > 0;
+      const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
+      ref.sigma_average[c] = disk.cell_average(xa, xa + g.hx, ya, ya + g.hy);
+    }
+  return ref;
+}
+
+ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
+                          std::span<const double> gy, const Reference& ref) {
+  ErrorStats e;
+  double num = 0, den = 0, dmax = 0, pmax = 0;
+  std::vector<double> force;
+  force.reserve(phi.size());
+  for (std::size_t c = 0; c < phi.size(); ++c) {
+    const double d = phi[c] - ref.phi[c];
+    num += d * d;
+    den += ref.phi[c] * ref.phi[c];
+    dmax = std::max(dmax, std::abs(d));
+    pmax = std::max(pmax, std::abs(ref.phi[c]));
+    const double gmag = std::hypot(ref.g[c].x, ref.g[c].y);
+    if (ref.in_disk[c] && gmag > 0)
+      force.push_back(std::hypot(gx[c] - ref.g[c].x, gy[c] - ref.g[c].y) / gmag);
+  }
+  e.phi_l2 = std::sqrt(num / den);
+  e.phi_max = dmax / pmax;
+  e.force_cells = force.size();
+  e.g_max = force.empty() ? 0 : *std::max_element(force.begin(), force.end());
+  e.g_p50 = percentile(force, 0.50);
+  e.g_p90 = percentile(force, 0.90);
+  e.g_p99 = percentile(force, 0.99);
+  return e;
+}
+
+std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
+                                      const std::function<void(const AccuracyRow&)>& progress) {
+  std::vector<KernelSpec> kernels;
+  for (const auto& k : cfg.kernels) kernels.push_back(parse_kernel(k, cfg.softening));
+  std::vector<std::unique_ptr<AnalyticDisk>> disks;
+  for (const auto& d : cfg.disks) {
+    disks.push_back(make_disk(d));
+    if (!disks.back()->has_potential())
+      throw InputError("disk '" + d + "' has no exact potential: it cannot be an accuracy reference");
+  }
+  for (int n : cfg.ns)
+    if (n < 8) throw InputError("resolution n = " + std::to_string(n) + " is below 8");
+  std::vector<AccuracyRow> rows;
+  std::map<int, double> pair_seconds;
+  for (const auto& disk : disks) {
+    for (int n : cfg.ns) {
+      const CartesianGrid grid = CartesianGrid::square(n, disk->extent());
+      const Reference plain = reference_on(*disk, grid);
+      for (const KernelSpec& kernel : kernels) {
+        if (!has_reference(*disk, kernel.kind)) continue;
+        const Reference softened = kernel.kind == KernelKind::softened
+                                       ? reference_on(*disk, grid, kernel.softening)
+                                       : Reference{};
+        const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
+        CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
+        solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
+        const SolveReport& report = solver.solve();
+        const double solve_s = report.seconds;
+        const double accel_s = solver.solve_accelerations().seconds;
+        AccuracyRow row;
+        row.disk = disk->name();
+        row.kernel = std::string(kernel_name(kernel.kind));
+        row.sampling = std::string(sampling_name(solver.sampling()));
+        row.accel = std::string(accel_method_name(cfg.accel));
+        row.n = n;
+        row.h = grid.hx;
+        row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+        row.solve_seconds = solve_s;
+        row.accel_seconds = accel_s;
+        row.setup_seconds = solver.setup_seconds();
+        if (!pair_seconds.count(n))
+          pair_seconds[n] = time_fftw_pair(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
+        row.fftw_pair_seconds = pair_seconds[n];
+        row.mass_outside = disk->mass_outside_extent();
+        row.order_phi = row.order_g = std::numeric_limits<double>::quiet_NaN();
+        for (auto it = rows.rbegin(); it != rows.rend(); ++it)
+          if (it->disk == row.disk && it->kernel == row.kernel && it->n < n) {
+            const double ratio = std::log2(static_cast<double>(n) / it->n);
+            row.order_phi = order(it->err.phi_l2, row.err.phi_l2) / ratio;
+            row.order_g = order(it->err.g_p90, row.err.g_p90) / ratio;
+            break;
+          }
+        rows.push_back(row);
+        if (progress) progress(rows.back());
+      }
+    }
+  }
+  return rows;
+}
+
+std::string markdown_table(const std::vector<AccuracyRow>& rows) {
+  std::string s =
+      "| disk | kernel | sampling | accel | n | h | Phi L2 | Phi max | g p50 | g p90 | g p99 | g max | "
+      "order Phi | order g90 | solve s | accel s | solve / FFTW pair |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  auto ord = [](double o) { return std::isnan(o) ? std::string("") : fmt::format("{:.2f}", o); };
+  for (const auto& r : rows)
+    s += fmt::format("| {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} | {} | {:.3f} | {:.3f} | {:.2f} |\n",
+                     r.disk, r.kernel, r.sampling, r.accel, r.n, r.h, r.err.phi_l2, r.err.phi_max,
+                     r.err.g_p50, r.err.g_p90, r.err.g_p99, r.err.g_max, ord(r.order_phi),
+                     ord(r.order_g), r.solve_seconds, r.accel_seconds,
+                     r.solve_seconds / r.fftw_pair_seconds);
+  return s;
+}
+
+nlohmann::json to_json(const std::vector<AccuracyRow>& rows) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : rows)
+    out.push_back({{"disk", r.disk}, {"kernel", r.kernel}, {"sampling", r.sampling}, {"accel", r.accel},
+                   {"n", r.n}, {"h", r.h}, {"phi_l2", num(r.err.phi_l2)}, {"phi_max", num(r.err.phi_max)},
+                   {"g_p50", num(r.err.g_p50)}, {"g_p90", num(r.err.g_p90)}, {"g_p99", num(r.err.g_p99)},
+                   {"g_max", num(r.err.g_max)}, {"force_cells", r.err.force_cells},
+                   {"order_phi", num(r.order_phi)}, {"order_g90", num(r.order_g)},
+                   {"solve_seconds", r.solve_seconds}, {"accel_seconds", r.accel_seconds},
+                   {"setup_seconds", r.setup_seconds}, {"fftw_pair_seconds", r.fftw_pair_seconds},
+                   {"mass_outside_grid", r.mass_outside}});
+  return out;
+}
+
+}  // namespace diskgrav
