@@ -65,17 +65,7 @@ CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptio
   work_ = FftwBuffer(padded_rows_ * stride_);
   const bool kernel_accel = options_.accel == AccelMethod::kernel;
   if (kernel_accel) product_ = FftwBuffer(padded_rows_ * stride_);
-  double* back = kernel_accel ? product_.data() : work_.data();
-  {
-    Fftw::PlannerLock lock(threads_);
-    const unsigned flags = planner_flags(options_.planner);
-    const int Nx = static_cast<int>(2 * nx), Ny = static_cast<int>(padded_rows_);
-    forward_ = FftwPlan(fftw_plan_dft_r2c_2d(Ny, Nx, work_.data(), work_.complex(), flags));
-    backward_ = FftwPlan(fftw_plan_dft_c2r_2d(Ny, Nx, reinterpret_cast<fftw_complex*>(back), back, flags));
-  }
-  if (!forward_ || !backward_)
-    throw InputError("FFTW could not plan the padded " + std::to_string(2 * nx) + " x " +
-                     std::to_string(2 * ny) + " transforms (planner 'wisdom-only' without wisdom?)");
+  plan_transforms();
   if (options_.planner != Planner::estimate) Fftw::save_wisdom();
   compute_kernel_spectra();
   phi_.assign(grid_.cells(), 0.0);
@@ -92,6 +82,50 @@ std::string CartesianSolver::options() const {
   s += " planner=" + std::string(planner_name(options_.planner));
   s += " threads=" + std::to_string(threads_);
   return s;
+}
+
+// Rows: r2c (forward) and c2r (inverse) of the ny rows that carry charges or are wanted back, as one
+// many-transform with FFTW's threads. Columns: c2c of length 2ny on blocks of block_ adjacent columns,
+// single-threaded plans run by OpenMP threads block by block, each block small enough for the cache.
+void CartesianSolver::plan_transforms() {
+  const int nx = grid_.nx, ny = grid_.ny;
+  const int n_row = 2 * nx, n_col = static_cast<int>(padded_rows_);
+  const int ncols = nx + 1;  // complex columns of the half-complex spectrum
+  const unsigned flags = planner_flags(options_.planner);
+  // About 512 KiB of columns per block, an even number of them so every block start has the alignment
+  // of the planning array (new-array execution requires it).
+  block_ = std::clamp<std::size_t>((512 * 1024 / (16 * n_col)) & ~std::size_t(1), 2, 16);
+  const int width = static_cast<int>(std::min<std::size_t>(block_, ncols));
+  const int tail = static_cast<int>(ncols % block_);
+  fftw_complex* w = work_.complex();
+  {
+    Fftw::PlannerLock lock(threads_);
+    rows_forward_ = FftwPlan(fftw_plan_many_dft_r2c(1, &n_row, ny, work_.data(), nullptr, 1, static_cast<int>(stride_),
+                                                    w, nullptr, 1, ncols, flags));
+    rows_backward_ = FftwPlan(fftw_plan_many_dft_c2r(1, &n_row, ny, w, nullptr, 1, ncols, work_.data(), nullptr, 1,
+                                                     static_cast<int>(stride_), flags));
+  }
+  {
+    Fftw::PlannerLock lock(1);
+    auto columns = [&](int howmany, int sign) {
+      return FftwPlan(fftw_plan_many_dft(1, &n_col, howmany, w, nullptr, ncols, 1, w, nullptr, ncols, 1, sign, flags));
+    };
+    if (static_cast<std::size_t>(ncols) >= block_) {
+      columns_forward_ = columns(width, FFTW_FORWARD);
+      columns_backward_ = columns(width, FFTW_BACKWARD);
+    }
+    if (tail > 0) {
+      tail_forward_ = columns(tail, FFTW_FORWARD);
+      tail_backward_ = columns(tail, FFTW_BACKWARD);
+    }
+  }
+  const bool full_ok = static_cast<std::size_t>(ncols) < block_ || (columns_forward_ && columns_backward_);
+  const bool tail_ok = tail == 0 || (tail_forward_ && tail_backward_);
+  if (!rows_forward_ || !rows_backward_ || !full_ok || !tail_ok)
+    throw InputError("FFTW could not plan the padded " + std::to_string(2 * nx) + " x " + std::to_string(2 * ny) +
+                     " transforms (planner 'wisdom-only' without wisdom?)");
+  if (product_.size() && fftw_alignment_of(product_.data()) != fftw_alignment_of(work_.data()))
+    throw std::logic_error("FFTW buffers differ in alignment");
 }
 
 // Real-to-real transforms of the kernel samples. Each is done once, so planned with FFTW_ESTIMATE.
@@ -202,48 +236,60 @@ void CartesianSolver::finish_load() {
   solved_ = false;
 }
 
+template <class Multiply>
+void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply multiply) const {
+  const std::size_t ncols = grid_.nx + 1, blocks = (ncols + block_ - 1) / block_;
+  const double* in = work_.data();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t c0 = b * block_, width = std::min(block_, ncols - c0);
+    const bool tail = width < block_;
+    const FftwPlan& forward = tail ? tail_forward_ : columns_forward_;
+    const FftwPlan& backward = tail ? tail_backward_ : columns_backward_;
+    fftw_complex* w = work_.complex() + c0;
+    fftw_complex* o = reinterpret_cast<fftw_complex*>(out) + c0;
+    if (transform_forward) forward.execute_dft(w, w);
+    for (std::size_t ky = 0; ky < padded_rows_; ++ky)
+      for (std::size_t kx = c0; kx < c0 + width; ++kx) {
+        const std::size_t k = 2 * (ky * ncols + kx);
+        multiply(ky, kx, in + k, out + k);
+      }
+    backward.execute_dft(o, o);
+  }
+}
+
 // Half-complex spectrum of the padded grid: rows ky = 0 .. 2ny - 1, columns kx = 0 .. nx. The even
 // kernel's spectrum at ky > ny is that at 2ny - ky.
-void CartesianSolver::multiply_potential(const double* in, double* out) const {
+void CartesianSolver::potential_columns(double* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   const double* k = potential_spectrum_.data();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t ky = 0; ky < padded_rows_; ++ky) {
-    const double* kr = k + (ky <= ny ? ky : padded_rows_ - ky) * (nx + 1);
-    const double* a = in + ky * stride_;
-    double* b = out + ky * stride_;
-    for (std::size_t kx = 0; kx <= nx; ++kx) {
-      b[2 * kx] = a[2 * kx] * kr[kx];
-      b[2 * kx + 1] = a[2 * kx + 1] * kr[kx];
-    }
-  }
+  column_pass(true, out, [&](std::size_t ky, std::size_t kx, const double* a, double* b) {
+    const double f = k[(ky <= ny ? ky : padded_rows_ - ky) * (nx + 1) + kx];
+    b[0] = a[0] * f;
+    b[1] = a[1] * f;
+  });
 }
 
 // g^ = i s Y q^, Y the RODFT00 x REDFT00 samples of D (stored scaled by s); the odd axis is shifted by
 // one (its samples start at 1) and its spectrum vanishes at 0 and at the fold; at ky > ny the odd-in-y
 // spectrum changes sign.
-void CartesianSolver::multiply_force(int component, const double* in, double* out) const {
+void CartesianSolver::force_columns(int component, double* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t ky = 0; ky < padded_rows_; ++ky) {
+  const double* fx = force_spectrum_x_.data();
+  const double* fy = force_spectrum_y_.data();
+  column_pass(false, out, [&](std::size_t ky, std::size_t kx, const double* a, double* b) {
     const std::size_t kyf = ky <= ny ? ky : padded_rows_ - ky;
-    const double* a = in + ky * stride_;
-    double* b = out + ky * stride_;
-    // c(kx): the stored spectrum of the force kernel on this row, zero where the odd axis vanishes.
-    auto c_at = [&](std::size_t kx) -> double {
-      if (component == 0)
-        return (kx == 0 || kx == nx) ? 0.0 : force_spectrum_x_.data()[kyf * (nx - 1) + kx - 1];
-      if (kyf == 0 || kyf == ny) return 0.0;
-      const double v = force_spectrum_y_.data()[(kyf - 1) * (nx + 1) + kx];
-      return ky <= ny ? v : -v;
-    };
-    for (std::size_t kx = 0; kx <= nx; ++kx) {
-      const double c = c_at(kx);
-      // (a_re + i a_im) * (i c)
-      b[2 * kx] = -a[2 * kx + 1] * c;
-      b[2 * kx + 1] = a[2 * kx] * c;
+    double c = 0;
+    if (component == 0) {
+      if (kx != 0 && kx != nx) c = fx[kyf * (nx - 1) + kx - 1];
+    } else if (kyf != 0 && kyf != ny) {
+      c = fy[(kyf - 1) * (nx + 1) + kx];
+      if (ky > ny) c = -c;
     }
-  }
+    // (a_re + i a_im) * (i c)
+    b[0] = -a[1] * c;
+    b[1] = a[0] * c;
+  });
 }
 
 void CartesianSolver::extract(const double* from, std::vector<double>& to, bool& finite) const {
@@ -264,15 +310,16 @@ void CartesianSolver::extract(const double* from, std::vector<double>& to, bool&
 const SolveReport& CartesianSolver::solve() {
   report_.clear();
   auto t = Clock::now();
-  forward_.execute();  // padded charges -> spectrum, in place
-  report_.add_phase("forward-fft", seconds_since(t));
-  double* back = options_.accel == AccelMethod::kernel ? product_.data() : work_.data();
-  multiply_potential(work_.data(), back);
-  report_.add_phase("multiply", seconds_since(t));
-  backward_.execute();
-  report_.add_phase("inverse-fft", seconds_since(t));
+  // Force kernels need the charge spectrum again: then the product goes to a second buffer.
+  double* out = options_.accel == AccelMethod::kernel ? product_.data() : work_.data();
+  rows_forward_.execute();  // the ny charge rows; the other ny rows are zero and stay zero
+  report_.add_phase("forward-rows", seconds_since(t));
+  potential_columns(out);   // column transforms, multiply, inverse column transforms, in cache
+  report_.add_phase("columns-multiply", seconds_since(t));
+  rows_backward_.execute_c2r(reinterpret_cast<fftw_complex*>(out), out);  // only the ny wanted rows
+  report_.add_phase("inverse-rows", seconds_since(t));
   bool finite = true;
-  extract(back, phi_, finite);
+  extract(out, phi_, finite);
   report_.add_phase("extract", seconds_since(t));
   if (!finite) throw SolveError("Cartesian solve produced a non-finite potential");
   solved_ = true;
@@ -289,13 +336,14 @@ const SolveReport& CartesianSolver::solve_accelerations() {
     differentiate_phi();
     accel_report_.add_phase("differences", seconds_since(t));
   } else {
+    double* out = product_.data();
     for (int c = 0; c < 2; ++c) {
-      multiply_force(c, work_.data(), product_.data());
-      accel_report_.add_phase(c == 0 ? "multiply-x" : "multiply-y", seconds_since(t));
-      backward_.execute();
-      accel_report_.add_phase(c == 0 ? "inverse-fft-x" : "inverse-fft-y", seconds_since(t));
+      force_columns(c, out);
+      accel_report_.add_phase(c == 0 ? "columns-multiply-x" : "columns-multiply-y", seconds_since(t));
+      rows_backward_.execute_c2r(reinterpret_cast<fftw_complex*>(out), out);
+      accel_report_.add_phase(c == 0 ? "inverse-rows-x" : "inverse-rows-y", seconds_since(t));
       bool ok = true;
-      extract(product_.data(), c == 0 ? gx_ : gy_, ok);
+      extract(out, c == 0 ? gx_ : gy_, ok);
       finite = finite && ok;
       accel_report_.add_phase(c == 0 ? "extract-x" : "extract-y", seconds_since(t));
     }

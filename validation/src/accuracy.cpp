@@ -58,6 +58,8 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
   ref.sigma_point.resize(cells);
   ref.sigma_average.resize(cells);
   const double step = 1e-3 * std::max(softening, std::min(g.hx, g.hy));
+  const bool compact = std::isfinite(disk.support_radius());
+  const double inner = 0.5 * disk.extent();
 #pragma omp parallel for schedule(dynamic, 8)
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -72,7 +74,8 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
         ref.g[c] = disk.accel(x, y);
       }
       ref.sigma_point[c] = disk.sigma(x, y);
-      ref.in_disk[c] = ref.sigma_point[c] > 0;
+      // Infinite disks are cut at the grid edge; their forces are judged away from that cut.
+      ref.in_disk[c] = ref.sigma_point[c] > 0 && (compact || x * x + y * y < inner * inner);
       const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
       ref.sigma_average[c] = disk.cell_average(xa, xa + g.hx, ya, ya + g.hy);
     }
@@ -130,9 +133,14 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
                                        : Reference{};
         const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
         CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
-        solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
-        const SolveReport& report = solver.solve();
-        const double solve_s = report.seconds;
+        // Solve three times (each consumes its loaded density) and keep the median time.
+        std::vector<double> times;
+        for (int rep = 0; rep < 3; ++rep) {
+          solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
+          times.push_back(solver.solve().seconds);
+        }
+        std::sort(times.begin(), times.end());
+        const double solve_s = times[1];
         const double accel_s = solver.solve_accelerations().seconds;
         AccuracyRow row;
         row.disk = disk->name();

@@ -16,7 +16,7 @@ namespace {
 
 struct AccuracyArgs {
   std::string disks = "maclaurin,maclaurin32,uniform,gaussian,exponential,kuzmin,clumps";
-  std::string kernels = "all", ns = "256,512,1024", accel = "kernel", planner = "measure", solver = "cartesian";
+  std::string kernels = "all", ns = "256,512,1024", accel = "fd", planner = "measure", solver = "cartesian";
   std::string json, markdown;
   double softening = 0.02;
   int threads = 0;

@@ -3,6 +3,7 @@
 // any error.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -20,7 +21,7 @@ namespace diskgrav {
 namespace {
 
 struct PotentialArgs {
-  std::string input, output, sample, kernel = "lattice", accel = "kernel", planner = "measure";
+  std::string input, output, sample, kernel = "lattice", accel = "fd", planner = "measure";
   double softening = 0;
   int threads = 0;
   bool verbose = false;
@@ -95,14 +96,23 @@ void run_potential(const PotentialArgs& args) {
   solver.interpolate(points, phi_at, g_at);
 
   if (args.verbose) {
+    // Median of five more solves of the same density (each consumes its load), against the median
+    // of five bare pairs measured in this process with the same planner and threads.
+    std::vector<double> times;
+    for (int rep = 0; rep < 5; ++rep) {
+      solver.load_grid(sigma.data);
+      times.push_back(solver.solve().seconds);
+    }
+    std::sort(times.begin(), times.end());
+    const double median = times[2];
     std::string phases;
     for (std::size_t p = 0; p < report.phases; ++p)
       phases += fmt::format("{}{} {:.4f}", p ? ", " : "", report.phase[p].name, report.phase[p].seconds);
     const double pair = time_fftw_pair(2 * grid.nx, 2 * grid.ny, options.planner, options.threads);
-    fmt::print(stderr, "solve {:.4f} s ({}); accelerations {:.4f} s; setup {:.3f} s\n", report.seconds, phases,
-               accel_report.seconds, solver.setup_seconds());
-    fmt::print(stderr, "bare FFTW r2c + c2r pair on the padded {} x {} grid: {:.4f} s; solve / pair = {:.2f}\n",
-               2 * grid.nx, 2 * grid.ny, pair, report.seconds / pair);
+    fmt::print(stderr, "solve {:.4f} s, median of 5: {:.4f} s (first: {}); accelerations {:.4f} s; setup {:.3f} s\n",
+               report.seconds, median, phases, accel_report.seconds, solver.setup_seconds());
+    fmt::print(stderr, "bare FFTW r2c + c2r pair on the padded {} x {} grid, median of 5: {:.4f} s; "
+               "solve / pair = {:.2f}\n", 2 * grid.nx, 2 * grid.ny, pair, median / pair);
     fmt::print(stderr, "peak resident memory {}\n", format_bytes(peak_rss_bytes()));
   }
 

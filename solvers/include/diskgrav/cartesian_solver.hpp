@@ -1,7 +1,9 @@
 // Cartesian backend: the in-plane potential as the discrete convolution Phi = -q * K on the doubled
 // (Hockney zero-padded) grid by FFTW real transforms, equal to direct summation up to round-off
 // (PAPER.md 2.2). The solve reads as its steps: forward transform of the padded charges, multiply by
-// the kernel spectrum, inverse transform, extract the physical quadrant.
+// the kernel spectrum, inverse transform, extract the physical quadrant. The 2D transforms are done as
+// row and column passes so that the known-zero half of the rows is never transformed and the column
+// transforms, the multiply and the inverse column transforms run block by block in cache.
 #pragma once
 #include <span>
 #include <string>
@@ -22,7 +24,9 @@ std::string_view accel_method_name(AccelMethod m);
 
 struct CartesianOptions {
   KernelSpec kernel;
-  AccelMethod accel = AccelMethod::kernel;
+  // Differences of Phi are second order; force kernels only first order (they miss the force of the
+  // density gradient inside each cell, a dipole whose field is O(h) at the cell's own centre).
+  AccelMethod accel = AccelMethod::finite_difference;
   int threads = 0;                     // 0: all cores
   Planner planner = Planner::measure;  // FFTW planner for the solve's plans
 };
@@ -68,10 +72,14 @@ class CartesianSolver final : public GravitySolver {
   std::size_t padded(std::size_t j, std::size_t i) const { return j * stride_ + i; }
   // Zero the padded buffer outside the physical quadrant, then sum the loaded charges.
   void finish_load();
+  void plan_transforms();
   void compute_kernel_spectra();
-  // out(k) = spectrum(k) * factor(k) over the half-complex padded spectrum; see the .cpp.
-  void multiply_potential(const double* in, double* out) const;
-  void multiply_force(int component, const double* in, double* out) const;
+  // Over blocks of columns of the half-complex spectrum: forward column transforms of work_ (when
+  // asked), out = spectrum x kernel factor, inverse column transforms of out.
+  template <class Multiply>
+  void column_pass(bool transform_forward, double* out, Multiply multiply) const;
+  void potential_columns(double* out) const;
+  void force_columns(int component, double* out) const;
   void extract(const double* from, std::vector<double>& to, bool& finite) const;
   void differentiate_phi();
 
@@ -85,7 +93,10 @@ class CartesianSolver final : public GravitySolver {
   FftwBuffer potential_spectrum_;  // (ny + 1) x (nx + 1) reals: REDFT00 of the even kernel
   FftwBuffer force_spectrum_x_;    // (ny + 1) x (nx - 1): REDFT00 (y) x RODFT00 (x) of D_x
   FftwBuffer force_spectrum_y_;    // (ny - 1) x (nx + 1): RODFT00 (y) x REDFT00 (x) of D_y
-  FftwPlan forward_, backward_;
+  FftwPlan rows_forward_, rows_backward_;  // r2c / c2r of the ny rows that carry data (pruned)
+  FftwPlan columns_forward_, columns_backward_;  // c2c of a block of block_ columns, length 2ny
+  FftwPlan tail_forward_, tail_backward_;        // the same for the last, narrower block
+  std::size_t block_ = 0;
   std::vector<double> phi_, gx_, gy_;
   double mass_ = 0;
   double setup_seconds_ = 0;

@@ -47,6 +47,7 @@ class FftwPlan {
   // The new-array execute functions, for plans made on other buffers of the same layout.
   void execute_r2c(double* in, fftw_complex* out) const { fftw_execute_dft_r2c(plan_.get(), in, out); }
   void execute_c2r(fftw_complex* in, double* out) const { fftw_execute_dft_c2r(plan_.get(), in, out); }
+  void execute_dft(fftw_complex* in, fftw_complex* out) const { fftw_execute_dft(plan_.get(), in, out); }
   explicit operator bool() const { return plan_ != nullptr; }
 
  private:

@@ -15,7 +15,8 @@ namespace diskgrav {
 struct ErrorStats {
   double phi_l2 = 0;   // ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells
   double phi_max = 0;  // max |Phi - Phi_exact| / max |Phi_exact|
-  // |g - g_exact| / |g_exact| over the cells inside the disk (sigma > 0 at the centre): percentiles.
+  // |g - g_exact| / |g_exact| over the cells inside the disk (sigma > 0 at the centre; for infinite
+  // disks, also within half the extent of the origin, away from their truncation at the grid edge).
   double g_p50 = 0, g_p90 = 0, g_p99 = 0, g_max = 0;
   std::size_t force_cells = 0;
 };
@@ -24,7 +25,7 @@ struct ErrorStats {
 struct Reference {
   std::vector<double> phi;
   std::vector<Vec2> g;
-  std::vector<char> in_disk;            // sigma > 0 at the cell centre
+  std::vector<char> in_disk;            // the cells the force statistics cover (ErrorStats)
   std::vector<double> sigma_point, sigma_average;
 };
 
@@ -40,7 +41,7 @@ struct AccuracyConfig {
   std::vector<std::string> disks;
   std::vector<std::string> kernels;
   std::vector<int> ns;
-  AccelMethod accel = AccelMethod::kernel;
+  AccelMethod accel = AccelMethod::finite_difference;
   double softening = 0.02;  // for the `softened` kernel
   int threads = 0;
   Planner planner = Planner::measure;
@@ -52,7 +53,7 @@ struct AccuracyRow {
   double h = 0;
   ErrorStats err;
   double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
-  double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;
+  double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;  // solve: median of 3
   double fftw_pair_seconds = 0;  // bare r2c + c2r pair on the padded grid, same process
   double mass_outside = 0;       // fraction of the disk's mass the grid misses
 };

@@ -1,0 +1,188 @@
+// Cylindrical backend (PAPER.md 2.1, DESIGN.md "Grids"): the 3D Laplace problem above the disk plane in
+// a cylinder, decoupled into angular harmonics by a real FFT along phi; each harmonic m is a 2D (r, z)
+// problem solved by block (line) SOR with a per-harmonic optimal omega, or directly. The solve reads as
+// its steps: angular FFT of sigma per ring -> boundary values (multipole expansion) -> per-harmonic
+// (r, z) solves in parallel -> in-plane value -> inverse FFT; accelerations on request.
+// docs/cylindrical-solver.md derives the discretisation and reports measured accuracy and cost.
+#pragma once
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "diskgrav/fftw.hpp"
+#include "diskgrav/gravity_solver.hpp"
+#include "diskgrav/multipole_boundary.hpp"
+
+namespace diskgrav {
+
+enum class SolveMethod {
+  sor,     // block SOR, radial lines solved exactly, over-relaxed (the paper's method)
+  direct,  // the same discrete equations solved exactly: DCT-IV in z, one tridiagonal solve in r per mode
+};
+SolveMethod parse_solve_method(std::string_view name);  // "sor", "direct"
+std::string_view solve_method_name(SolveMethod m);
+
+enum class StartMode {
+  warm,      // from the last solution of each harmonic (the paper's time-step warm start)
+  cold,      // from zero
+  boundary,  // from the side boundary value of each line, times the regular profile (r / R)^m
+};
+StartMode parse_start_mode(std::string_view name);  // "warm", "cold", "boundary"
+std::string_view start_mode_name(StartMode s);
+
+// How solves iterate. May change between solves (set_control) without losing the warm state.
+struct SolveControl {
+  SolveMethod method = SolveMethod::sor;
+  StartMode start = StartMode::warm;
+  double tol = 1e-8;      // tolerance mode: each harmonic stops at this relative residual
+  long max_iter = 20000;  // tolerance mode: sweeps per harmonic before the solve fails (SolveError)
+  long budget = 0;        // > 0: fixed-budget mode, exactly this many sweeps per harmonic, never fails
+
+  // Throws InputError for a non-positive or non-finite tolerance, max_iter < 1 or budget < 0.
+  void validate() const;
+};
+
+struct CylindricalOptions {
+  // Vertical grid: nz cells of height hz, zmax = nz hz. Defaults hz = hr, zmax = radius (PAPER.md 2.1,
+  // ours). Given two of them the third follows; zmax / hz is rounded to whole cells.
+  int nz = 0;
+  double zmax = 0;
+  double hz = 0;
+  int multipole_order = 2;  // 2: MacCullagh (monopole + quadrupole)
+  double omega = 0;         // SOR over-relaxation for every harmonic; 0: each its optimal estimate
+  SolveControl control;
+  // Phi is read at z = softening: exactly the thin-disk potential softened as 1/sqrt(r^2 + eps^2).
+  double softening = 0;
+  int threads = 0;                     // 0: all cores
+  Planner planner = Planner::measure;  // FFTW planner for the solve's plans
+  // Tests only: Dirichlet values from this exact potential Phi(r, phi, z) instead of the multipole
+  // expansion, to separate boundary error from interior error. No validity check is made.
+  std::function<double(double r, double phi, double z)> exact_boundary;
+};
+
+// Outcome of one harmonic's last solve.
+struct HarmonicStatus {
+  long iterations = 0;  // SOR sweeps (0 for the direct method)
+  double residual = 0;  // relative residual of this harmonic (see docs: floored for empty harmonics)
+  bool converged = true;
+};
+
+class CylindricalSolver final : public GravitySolver {
+ public:
+  // Plans the transforms and factorises every harmonic's line matrices once. Throws InputError for an
+  // invalid grid or option, or when the buffers would not fit in the available memory.
+  CylindricalSolver(const CylindricalGrid& grid, const CylindricalOptions& options);
+  ~CylindricalSolver() override;
+  CylindricalSolver(const CylindricalSolver&) = delete;
+  CylindricalSolver& operator=(const CylindricalSolver&) = delete;
+
+  static std::size_t memory_bytes(const CylindricalGrid& grid, const CylindricalOptions& options);
+  // The 3D domain these options give (nz, hz resolved); throws InputError when inconsistent.
+  static CylinderDomain resolve_domain(const CylindricalGrid& grid, const CylindricalOptions& options);
+
+  const CylindricalGrid& grid() const { return domain_.plane; }
+  const CylinderDomain& domain() const { return domain_; }
+  const CylindricalOptions& settings() const { return options_; }
+  double setup_seconds() const { return setup_seconds_; }
+
+  // ---- Harmonics m = 0 .. nphi/2, for the studies of omega and warm starts. ----
+  int harmonic_count() const;
+  double omega(int m) const;
+  // Line-Jacobi spectral radius of harmonic m and the optimal omega 2 / (1 + sqrt(1 - rho^2)) from it.
+  double jacobi_radius(int m) const;
+  double optimal_omega(int m) const;
+  // Throws InputError for omega outside (0, 2) or m outside the harmonics.
+  void set_omega(int m, double omega);
+  const HarmonicStatus& harmonic_status(int m) const;
+  const SolveControl& control() const { return control_; }
+  void set_control(const SolveControl& control);
+  // Forgets the warm state: the next solve starts from zero.
+  void reset_solution();
+  // Solves harmonic m alone on the loaded density (sources prepared once per load); the plane
+  // potential is not updated. Tolerance mode throws SolveError as solve() does.
+  const HarmonicStatus& solve_harmonic(int m);
+  // Phi(r_i, phi_k, z) on the plane cells' layout for 0 <= z <= z_{nz-1}, from the last solution
+  // (z = 0 gives the in-plane value). Throws InputError for z outside or a wrong output length.
+  void potential_at_height(double z, std::span<double> out);
+  // The report of the last solve, also after solve() threw.
+  const SolveReport& report() const { return report_; }
+
+  // ---- GravitySolver ----
+  std::string_view name() const override { return "cylindrical"; }
+  std::string options() const override;
+  Sampling sampling() const override { return Sampling::cell_average; }
+
+  std::size_t cell_count() const override { return grid().cells(); }
+  Vec2 cell_centre(std::size_t cell) const override;
+  double cell_area(std::size_t cell) const override;
+
+  void load_profile(const DensityField& field) override;
+  void load_grid(std::span<const double> sigma) override;
+  void deposit(const ParticleView& particles) override;
+  double loaded_mass() const override { return mass_; }
+
+  const SolveReport& solve() override;
+  const SolveReport& solve_accelerations() override;
+
+  std::span<const double> phi() const override { return phi_.span(); }
+  std::span<const double> accel(int component) const override;
+  std::string_view accel_name(int component) const override { return component == 0 ? "gr" : "gphi"; }
+  void interpolate(std::span<const Vec2> points, std::span<double> phi,
+                   std::span<Vec2> g) const override;
+
+ private:
+  struct Harmonic;  // one harmonic's line matrices and solution, defined in the .cpp
+  struct Scratch;   // per-thread work space
+
+  void finish_load();
+  // Steps of a solve.
+  void transform_density();
+  void set_boundary_values();
+  void prepare_sources();  // the two above plus the source norms, once per load
+  void solve_harmonics();
+  void plane_spectrum(double z);
+  void inverse_transform(double* out);
+  void summarise_harmonics();
+  // One harmonic.
+  void solve_one(Harmonic& h, Scratch& s);
+  void start(Harmonic& h);
+  void sor(Harmonic& h, Scratch& s);
+  void direct(Harmonic& h, Scratch& s);
+  double sweep(Harmonic& h, bool residual, Scratch& s) const;
+  double residual2(const Harmonic& h, Scratch& s) const;
+  void line_rhs(const Harmonic& h, int j, const double* x, double* f) const;
+  double line_residual2(const Harmonic& h, int j, double* f) const;
+  void factorise(const double* diag, double* inv, double* g) const;
+  void thomas_solve(const double* inv, const double* g, double* f) const;
+  void estimate_omega(Harmonic& h) const;
+  void require_harmonic(int m) const;  // InputError outside 0 .. nphi/2
+
+  CylinderDomain domain_;
+  CylindricalOptions options_;
+  SolveControl control_;
+  int threads_ = 1;
+  int nharm_ = 0;
+  // Coefficients of the flux-balance equations shared by every harmonic (see the .cpp).
+  std::vector<double> a_in_, a_out_, c_, inv_r_, src_, cos_phi_, sin_phi_;
+  std::vector<Harmonic> harmonics_;
+  std::vector<Scratch> scratch_;
+  FftwBuffer sigma_, sigma_hat_;  // sigma a[k*nr + i]; its spectrum [m][i] complex
+  FftwBuffer side_, side_hat_;    // side values a[k*nz + j]; spectrum [m][j]
+  FftwBuffer top_, top_hat_;      // top values a[k*nr + i]; spectrum [m][i]
+  FftwBuffer plane_hat_;          // spectrum of Phi at the evaluation height
+  FftwBuffer phi_, level_;        // in-plane Phi; Phi at another height (potential_at_height)
+  std::vector<double> gr_, gphi_;
+  FftwPlan ring_forward_, side_forward_, ring_backward_;
+  std::unique_ptr<MultipoleExpansion> multipole_;
+  double source_norm2_ = 0;  // ||b||^2 over all harmonics
+  double mass_ = 0;
+  double setup_seconds_ = 0;
+  bool sources_ready_ = false;
+  bool solved_ = false;
+  SolveReport report_, accel_report_;
+};
+
+}  // namespace diskgrav
