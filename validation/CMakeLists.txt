@@ -35,3 +35,8 @@ endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
 endif()
+if(DISKGRAV_TESTS)
+  add_test(NAME install_and_find_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 180)
+endif()

@@ -41,11 +41,6 @@ double seconds_since(Clock::time_point& t) {
   return s;
 }
 
-// A harmonic whose sources carry less than this fraction of all the sources' norm converges relative
-// to that fraction instead of to its own norm: round-off-only harmonics then stop at once, and the
-// global relative residual still meets the tolerance.
-constexpr double relative_floor = 1e-6;
-
 // Lines: 0 bottom (dz = 1), 1 interior (dz = 2), 2 top (dz = 3).
 int line_kind(int j, int nz) { return j == 0 ? 0 : j == nz - 1 ? 2 : 1; }
 
@@ -351,7 +346,7 @@ void CylindricalSolver::estimate_omega(Harmonic& h) const {
   for (int j = 0; j + 1 < nz; ++j)
     f2[j] = 1 / ((mu + line_kind(j, nz) + 1) * (mu + line_kind(j + 1, nz) + 1));
   h.rho_jacobi = tridiagonal_eigenvalue(dz, f2, nz - 1, 0.0, 1.0);
-  h.optimal_omega = 2 / (1 + std::sqrt((1 - h.rho_jacobi) * (1 + h.rho_jacobi)));
+  h.optimal_omega = 2 / (1 + std::sqrt(1 - h.rho_jacobi * h.rho_jacobi * h.rho_jacobi));
 }
 
 // ---- Line algebra ----
@@ -482,24 +477,34 @@ void CylindricalSolver::start(Harmonic& h) {
   }
 }
 
-// Tolerance mode: sweep until ||b - A x|| <= tol max(||b_m||, floor); fixed-budget mode: exactly
-// `budget` sweeps, the residual measured after the last one.
+// Each harmonic is judged by its share of the global relative residual, ||b_m - A x_m|| / ||b||, and
+// is done at tol / sqrt(harmonics): then ||b - A x|| / ||b|| <= tol over all of them, while a harmonic
+// that carries little of the sources (or only round-off) needs little relative accuracy of its own.
+// That is also what makes warm starts pay: after a small change only the change has to be removed.
+void CylindricalSolver::record(Harmonic& h, long iterations, double residual2) const {
+  const double share = source_norm2_ > 0 ? std::sqrt(residual2 / source_norm2_) : 0.0;
+  h.residual_norm2 = residual2;
+  h.status = {iterations, share, share <= harmonic_tolerance()};
+}
+
+double CylindricalSolver::harmonic_tolerance() const { return control_.tol / std::sqrt(double(nharm_)); }
+
+// Tolerance mode: sweep until the harmonic's share meets harmonic_tolerance(); fixed-budget mode:
+// exactly `budget` sweeps, the residual measured after the last one.
 void CylindricalSolver::sor(Harmonic& h, Scratch& s) {
-  const double denom = std::max(std::sqrt(h.source_norm2), relative_floor * std::sqrt(source_norm2_));
   long it = 0;
-  double r2;
+  double r2 = 0;
   if (control_.budget > 0) {
     for (it = 0; it < control_.budget; ++it) r2 = sweep(h, it + 1 == control_.budget, s);
   } else {
+    const double target2 = harmonic_tolerance() * harmonic_tolerance() * source_norm2_;
     r2 = residual2(h, s);
-    const double target2 = control_.tol * control_.tol * denom * denom;
     while (r2 > target2 && it < control_.max_iter && std::isfinite(r2)) {
       r2 = sweep(h, true, s);
       ++it;
     }
   }
-  h.residual_norm2 = r2;
-  h.status = {it, std::sqrt(r2) / denom, std::sqrt(r2) / denom <= control_.tol};
+  record(h, it, r2);
 }
 
 // The same discrete equations solved exactly. L_z (diagonal 1, 2, .., 2, 3, off-diagonals -1: a
@@ -524,17 +529,13 @@ void CylindricalSolver::direct(Harmonic& h, Scratch& s) {
   const double scale = 1.0 / (2 * nz);
   double* x = h.x.data();
   for (std::size_t n = 0; n < h.x.size(); ++n) x[n] = w[n] * scale;
-  h.residual_norm2 = residual2(h, s);
-  const double denom = std::max(std::sqrt(h.source_norm2), relative_floor * std::sqrt(source_norm2_));
-  const double rel = std::sqrt(h.residual_norm2) / denom;
-  h.status = {0, rel, std::isfinite(rel)};
+  record(h, 0, residual2(h, s));
 }
 
 void CylindricalSolver::solve_one(Harmonic& h, Scratch& s) {
   if (source_norm2_ == 0) {  // no mass and zero boundary: the solution is zero
     std::fill_n(h.x.data(), h.x.size(), 0.0);
-    h.residual_norm2 = 0;
-    h.status = {};
+    record(h, 0, 0.0);
     return;
   }
   if (control_.method == SolveMethod::direct) {
@@ -607,14 +608,14 @@ void CylindricalSolver::summarise_harmonics() {
   }
   report_.iterations = iterations;
   report_.residual = source_norm2_ > 0 ? std::sqrt(r2 / source_norm2_) : 0.0;
-  report_.converged = converged && finite;
+  report_.converged = finite && (converged || report_.residual <= control_.tol);
   if (!finite) throw SolveError("cylindrical solve produced a non-finite potential (residual " +
                                 format_number(report_.residual) + ")");
   if (worst && control_.method == SolveMethod::sor && control_.budget == 0)
     throw SolveError("SOR did not converge for harmonic m = " + std::to_string(worst->m) + " within max_iter = " +
                      std::to_string(control_.max_iter) + " sweeps: relative residual " +
-                     format_number(worst->status.residual) + " > tol " + format_number(control_.tol) +
-                     " (omega " + format_number(worst->omega) + ")");
+                     format_number(worst->status.residual) + " > tol / sqrt(harmonics) = " +
+                     format_number(harmonic_tolerance()) + " (omega " + format_number(worst->omega) + ")");
 }
 
 // Spectrum of Phi at height z: between cell centres linear; below the first centre the line through

@@ -16,6 +16,11 @@ namespace {
 
 constexpr int table_size = MultipoleExpansion::max_order + 1;
 
+// Cells holding less than this fraction of the mass are left out of the validity check: their whole
+// potential lies below round-off, so whether the series converges for them does not matter (the
+// tails of a Gaussian clump are positive in every ring).
+constexpr double negligible_mass = 1e-15;
+
 // q[l*(L+1) + m] = P_l^m(x) / sin(theta)^m for 0 <= m <= l <= L, x = cos(theta), without the
 // Condon-Shortley phase (it cancels in the product P_l^m(x) P_l^m(0)). Dividing out sin^m keeps the
 // recurrence finite on the axis; the caller multiplies by ((dx + i dy) / rho)^m = sin^m e^{i m phi}.
@@ -77,8 +82,10 @@ void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const doubl
     for (int i = 0; i < nr; ++i) {
       const double q = sigma[static_cast<std::size_t>(k) * nr + i] * g.cell_area(i);
       if (!(q > 0)) continue;
-      imin = std::min(imin, i);
-      imax = i;
+      if (q > negligible_mass * mass) {
+        imin = std::min(imin, i);
+        imax = i;
+      }
       // B_lm += q |w|^(l-m) w^m, w the cell centre about the centre of mass (l - m even).
       const double wx = g.rc(i) * c - centre_.x, wy = g.rc(i) * s - centre_.y, w2 = wx * wx + wy * wy;
       double pr = q, pi = 0;  // q w^m

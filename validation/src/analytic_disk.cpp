@@ -226,6 +226,18 @@ class Profile {
   virtual bool has_phi3d() const { return false; }
   virtual double phi3d(double, double) const { return 0; }
   virtual std::string describe() const = 0;
+  // sum_j wy_j sum_i wx_i sigma(dx_i^2 + dy_j^2): the tensor Gauss rule on a cell, in coordinates
+  // relative to the centre (overridden where sigma separates).
+  virtual double tensor_sum(const double* dx, const double* dy, const double* w, int n) const {
+    double sum = 0;
+    for (int j = 0; j < n; ++j) {
+      const double dy2 = dy[j] * dy[j];
+      double row = 0;
+      for (int i = 0; i < n; ++i) row += w[i] * sigma(dx[i] * dx[i] + dy2);
+      sum += w[j] * row;
+    }
+    return sum;
+  }
 
   // Geometry for the cubature.
   double support = kInf;  // sigma = 0 for r >= support
@@ -391,6 +403,15 @@ class Gaussian final : public Profile {
   double inner(double r2) const override { return -s0_ * s_ * s_ * std::expm1(-r2 / (2 * s_ * s_)); }
   double outer(double r2) const override { return s0_ * s_ * s_ * std::exp(-r2 / (2 * s_ * s_)); }
   double total() const override { return s0_ * s_ * s_; }
+  // exp(-(x^2 + y^2)/(2 s^2)) = exp(-x^2/(2 s^2)) exp(-y^2/(2 s^2)): 2n exponentials, not n^2.
+  double tensor_sum(const double* dx, const double* dy, const double* w, int n) const override {
+    double sx = 0, sy = 0;
+    for (int i = 0; i < n; ++i) {
+      sx += w[i] * std::exp(-dx[i] * dx[i] / (2 * s_ * s_));
+      sy += w[i] * std::exp(-dy[i] * dy[i] / (2 * s_ * s_));
+    }
+    return s0_ * sx * sy;
+  }
   double phi(double r) const override { return -phi0_ * scaled_bessel_i(r * r / (4 * s_ * s_)).i0; }
   double dphi_dr(double r) const override { return g0_ * r * scaled_bessel_i(r * r / (4 * s_ * s_)).i0_minus_i1; }
   std::string describe() const override { return "gaussian s=" + num(s_) + " sigma0=" + num(s0_) + " (smooth)"; }
@@ -750,7 +771,7 @@ int gauss_order(double d, double w) {
   const double q = d / w;
   if (q >= 18) return 4;
   if (q >= 4) return 6;
-  if (q >= 1.7) return 8;
+  if (q >= 2.5) return 8;
   return 0;
 }
 
@@ -880,14 +901,12 @@ double ComposedDisk::cell_average(double xa, double xb, double ya, double yb) co
       if (!(gauss_parts & (1u << k))) continue;
       const Component& c = parts_[k];
       const Profile& P = *c.profile;
-      double dx[16];
-      for (int i = 0; i < n; ++i) dx[i] = xm + 0.5 * hx * g.x[i] - c.cx;
-      for (int j = 0; j < n; ++j) {
-        const double dy = ym + 0.5 * hy * g.x[j] - c.cy, dy2 = dy * dy;
-        double row = 0;
-        for (int i = 0; i < n; ++i) row += g.w[i] * P.sigma(dx[i] * dx[i] + dy2);
-        gauss += g.w[j] * row;
+      double dx[16], dy[16];
+      for (int i = 0; i < n; ++i) {
+        dx[i] = xm + 0.5 * hx * g.x[i] - c.cx;
+        dy[i] = ym + 0.5 * hy * g.x[i] - c.cy;
       }
+      gauss += P.tensor_sum(dx, dy, g.w.data(), n);
     }
   }
   return integral / (hx * hy) + 0.25 * gauss;

@@ -37,7 +37,7 @@ std::string_view start_mode_name(StartMode s);
 struct SolveControl {
   SolveMethod method = SolveMethod::sor;
   StartMode start = StartMode::warm;
-  double tol = 1e-8;      // tolerance mode: each harmonic stops at this relative residual
+  double tol = 1e-8;      // tolerance mode: stop at ||b - A x|| / ||b|| <= tol over all harmonics
   long max_iter = 20000;  // tolerance mode: sweeps per harmonic before the solve fails (SolveError)
   long budget = 0;        // > 0: fixed-budget mode, exactly this many sweeps per harmonic, never fails
 
@@ -66,8 +66,8 @@ struct CylindricalOptions {
 // Outcome of one harmonic's last solve.
 struct HarmonicStatus {
   long iterations = 0;  // SOR sweeps (0 for the direct method)
-  double residual = 0;  // relative residual of this harmonic (see docs: floored for empty harmonics)
-  bool converged = true;
+  double residual = 0;  // this harmonic's share of the global relative residual, ||b_m - A x_m|| / ||b||
+  bool converged = true;  // share <= tol / sqrt(harmonics), so that the global residual meets tol
 };
 
 class CylindricalSolver final : public GravitySolver {
@@ -123,6 +123,8 @@ class CylindricalSolver final : public GravitySolver {
   void load_grid(std::span<const double> sigma) override;
   void deposit(const ParticleView& particles) override;
   double loaded_mass() const override { return mass_; }
+  // The loaded surface density on the cells, a[k*nr + i] (what a deposit produced).
+  std::span<const double> density() const { return sigma_.span(); }
 
   const SolveReport& solve() override;
   const SolveReport& solve_accelerations() override;
@@ -150,6 +152,8 @@ class CylindricalSolver final : public GravitySolver {
   void solve_one(Harmonic& h, Scratch& s);
   void start(Harmonic& h);
   void sor(Harmonic& h, Scratch& s);
+  void record(Harmonic& h, long iterations, double residual2) const;
+  double harmonic_tolerance() const;
   void direct(Harmonic& h, Scratch& s);
   double sweep(Harmonic& h, bool residual, Scratch& s) const;
   double residual2(const Harmonic& h, Scratch& s) const;

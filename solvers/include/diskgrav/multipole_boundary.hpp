@@ -55,13 +55,14 @@ class MultipoleExpansion {
 
   // Fills the side and top values (layouts of fill_boundary). Throws SolveError where the expansion is
   // not valid: mass in the outermost ring (nothing separates it from the side face), or a boundary
-  // point not farther from the centre of mass than all the mass.
+  // point not farther from the centre of mass than all the mass. Cells holding less than 1e-15 of the
+  // mass, whose potential is below round-off, do not count.
   void evaluate_boundary(const CylinderDomain& d, std::span<double> side, std::span<double> top) const;
 
   int order() const { return order_; }
   double mass() const { return mass_; }
   Vec2 centre() const { return centre_; }
-  // Largest distance from the centre of mass of any point of a cell that holds mass.
+  // Largest distance from the centre of mass of any point of a cell that holds more than 1e-15 of the mass.
   double mass_radius() const { return mass_radius_; }
 
  private:
