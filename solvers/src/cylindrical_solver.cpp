@@ -94,12 +94,13 @@ struct CylindricalSolver::Harmonic {
   HarmonicStatus status;
 };
 
-// Work space of one thread: the direct method's z-transformed lines and its own plan on them, and
-// line-sized buffers.
+// Work space of one thread: the direct method's lines and the complex columns of its DCT-IV with
+// their own plan, and line-sized buffers.
 struct CylindricalSolver::Scratch {
-  FftwBuffer work;   // 2 nr nz
-  FftwBuffer lines;  // f, r: 2 nr each; diag, inv, g: nr each
-  FftwPlan z_transform;
+  FftwBuffer work;     // 2 nr nz: nz lines of nr (re, im) pairs, as a harmonic's solution
+  FftwBuffer columns;  // 2 nr columns of nz/2 complex values, each column contiguous
+  FftwBuffer lines;    // f, r: 2 nr each; diag, inv, g: nr each
+  FftwPlan column_fft;
   double* f() const { return lines.data(); }
   double* r(int nr) const { return lines.data() + 2 * nr; }
   double* diag(int nr) const { return lines.data() + 4 * nr; }
@@ -141,10 +142,12 @@ CylinderDomain CylindricalSolver::resolve_domain(const CylindricalGrid& grid, co
   CylinderDomain d{grid, 0, 0};
   d.hz = o.hz > 0 ? o.hz : (o.nz > 0 && o.zmax > 0 ? o.zmax / o.nz : grid.hr);
   const double zmax = o.zmax > 0 ? o.zmax : grid.radius();
-  d.nz = o.nz > 0 ? o.nz : static_cast<int>(std::lround(zmax / d.hz));
+  // nz even: the direct method's DCT-IV runs as an nz/2-point FFT.
+  d.nz = o.nz > 0 ? o.nz : 2 * static_cast<int>(std::lround(zmax / (2 * d.hz)));
   if (o.nz > 0 && o.zmax > 0 && o.hz > 0 && std::abs(o.nz * o.hz - o.zmax) > 1e-9 * o.zmax)
     throw InputError("nz * hz = " + format_number(o.nz * o.hz) + " differs from zmax = " + format_number(o.zmax));
-  if (d.nz < 3) throw InputError("the cylinder needs at least 3 cells in z, got nz = " + std::to_string(d.nz));
+  if (d.nz < 4 || d.nz % 2 != 0)
+    throw InputError("the cylinder needs an even number of at least 4 cells in z, got nz = " + std::to_string(d.nz));
   return d;
 }
 
@@ -155,8 +158,8 @@ std::size_t CylindricalSolver::memory_bytes(const CylindricalGrid& grid, const C
   const std::size_t per_harmonic = 2 * nr * nz + 10 * nr;
   const std::size_t spectra = nharm * (6 * nr + 2 * nz);
   const std::size_t planes = nphi * (6 * nr + nz);
-  const std::size_t per_thread = 2 * nr * nz + 7 * nr;
-  return (nharm * per_harmonic + spectra + planes + threads * per_thread + 7 * nr) * sizeof(double);
+  const std::size_t per_thread = 4 * nr * nz + 7 * nr;
+  return (nharm * per_harmonic + spectra + planes + threads * per_thread + 7 * nr + 2 * nz) * sizeof(double);
 }
 
 CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const CylindricalOptions& options)
@@ -230,9 +233,18 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
     h.omega = options_.omega > 0 ? options_.omega : h.optimal_omega;
   }
 
+  twiddle_in_.resize(nz);
+  twiddle_out_.resize(nz);
+  for (int j = 0; j < nz / 2; ++j) {
+    twiddle_in_[2 * j] = std::cos(pi * (4 * j + 1) / (4.0 * nz));
+    twiddle_in_[2 * j + 1] = -std::sin(pi * (4 * j + 1) / (4.0 * nz));
+    twiddle_out_[2 * j] = std::cos(pi * j / nz);
+    twiddle_out_[2 * j + 1] = -std::sin(pi * j / nz);
+  }
   scratch_.resize(threads_);
   for (Scratch& s : scratch_) {
     s.work = FftwBuffer(2 * static_cast<std::size_t>(nr) * nz);
+    s.columns = FftwBuffer(2 * static_cast<std::size_t>(nr) * nz);
     s.lines = FftwBuffer(7 * static_cast<std::size_t>(nr));
   }
   const unsigned flags = planner_flags(options_.planner);
@@ -247,16 +259,18 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
                                                      nullptr, nr, 1, flags));
   }
   {
-    // The z transforms run inside the per-harmonic threads, so each is planned single-threaded.
+    // The z transforms run inside the per-harmonic threads, so each is planned single-threaded, and
+    // without FFTW's buffered solvers, which allocate a buffer on every execution (fftw3.h's
+    // FFTW_NO_BUFFERING; Rader's and Bluestein's algorithms for large prime factors of nz/2 still do).
     Fftw::PlannerLock lock(1);
-    const int n[] = {nz};
-    const fftw_r2r_kind kind[] = {FFTW_REDFT11};
+    const int n[] = {nz / 2};
     for (Scratch& s : scratch_)
-      s.z_transform = FftwPlan(fftw_plan_many_r2r(1, n, 2 * nr, s.work.data(), nullptr, 2 * nr, 1, s.work.data(),
-                                                  nullptr, 2 * nr, 1, kind, flags));
+      s.column_fft = FftwPlan(fftw_plan_many_dft(1, n, 2 * nr, s.columns.complex(), nullptr, 1, nz / 2,
+                                                 s.columns.complex(), nullptr, 1, nz / 2, FFTW_FORWARD,
+                                                 flags | FFTW_NO_BUFFERING));
   }
   bool planned = ring_forward_ && side_forward_ && ring_backward_;
-  for (const Scratch& s : scratch_) planned = planned && static_cast<bool>(s.z_transform);
+  for (const Scratch& s : scratch_) planned = planned && static_cast<bool>(s.column_fft);
   if (!planned)
     throw InputError("FFTW could not plan the cylindrical transforms (planner 'wisdom-only' without wisdom?)");
   if (options_.planner != Planner::estimate) Fftw::save_wisdom();
@@ -346,7 +360,7 @@ void CylindricalSolver::estimate_omega(Harmonic& h) const {
   for (int j = 0; j + 1 < nz; ++j)
     f2[j] = 1 / ((mu + line_kind(j, nz) + 1) * (mu + line_kind(j + 1, nz) + 1));
   h.rho_jacobi = tridiagonal_eigenvalue(dz, f2, nz - 1, 0.0, 1.0);
-  h.optimal_omega = 2 / (1 + std::sqrt(1 - h.rho_jacobi * h.rho_jacobi * h.rho_jacobi));
+  h.optimal_omega = 2 / (1 + std::sqrt((1 - h.rho_jacobi) * (1 + h.rho_jacobi)));
 }
 
 // ---- Line algebra ----
@@ -507,17 +521,48 @@ void CylindricalSolver::sor(Harmonic& h, Scratch& s) {
   record(h, it, r2);
 }
 
+// X_k = sum_j x_j cos(pi (j + 1/2)(k + 1/2) / n) of every column of s.work (the 2 nr real sequences
+// along z), in place, by the standard n/2-point complex FFT: v_j = (x_{2j} + i x_{n-1-2j}) t1_j,
+// V = DFT(v), w_k = V_k t2_k, X_{2k} = Re w_k, X_{n-1-2k} = -Im w_k, with t1_j = e^{-i pi (4j + 1) / 4n}
+// and t2_k = e^{-i pi k / n}. (FFTW's own REDFT11 allocates a buffer on every execution.)
+void CylindricalSolver::dct4(Scratch& s) const {
+  const std::size_t cols = 2 * static_cast<std::size_t>(grid().nr), n = domain_.nz, half = n / 2;
+  double* w = s.work.data();
+  double* v = s.columns.data();
+  for (std::size_t j = 0; j < half; ++j) {
+    const double* lo = w + 2 * j * cols;
+    const double* hi = w + (n - 1 - 2 * j) * cols;
+    const double tr = twiddle_in_[2 * j], ti = twiddle_in_[2 * j + 1];
+    for (std::size_t c = 0; c < cols; ++c) {
+      double* out = v + 2 * (c * half + j);
+      out[0] = lo[c] * tr - hi[c] * ti;
+      out[1] = lo[c] * ti + hi[c] * tr;
+    }
+  }
+  s.column_fft.execute();
+  for (std::size_t k = 0; k < half; ++k) {
+    double* even = w + 2 * k * cols;
+    double* odd = w + (n - 1 - 2 * k) * cols;
+    const double tr = twiddle_out_[2 * k], ti = twiddle_out_[2 * k + 1];
+    for (std::size_t c = 0; c < cols; ++c) {
+      const double* in = v + 2 * (c * half + k);
+      even[c] = in[0] * tr - in[1] * ti;
+      odd[c] = -(in[0] * ti + in[1] * tr);
+    }
+  }
+}
+
 // The same discrete equations solved exactly. L_z (diagonal 1, 2, .., 2, 3, off-diagonals -1: a
 // Neumann ghost at the bottom face, Dirichlet at the top face) has the eigenvectors
 // w_k(j) = cos(pi (j + 1/2)(k + 1/2) / nz) with eigenvalues 4 sin^2(pi (k + 1/2) / (2 nz)): the DCT-IV,
-// FFTW's REDFT11, its own inverse up to 2 nz. Transformed in z, each mode k is one tridiagonal system
+// its own inverse up to nz / 2. Transformed in z, each mode k is one tridiagonal system
 // (K_m + lambda_k C) u_k = b_k in r. The previous state is never read.
 void CylindricalSolver::direct(Harmonic& h, Scratch& s) {
   const int nr = grid().nr, nz = domain_.nz;
   const std::size_t line = 2 * static_cast<std::size_t>(nr);
   double* w = s.work.data();
   for (int j = 0; j < nz; ++j) line_rhs(h, j, nullptr, w + j * line);
-  s.z_transform.execute();
+  dct4(s);
   double* diag = s.diag(nr);
   for (int k = 0; k < nz; ++k) {
     const double sn = std::sin(pi * (k + 0.5) / (2 * nz)), lambda = 4 * sn * sn;
@@ -525,8 +570,8 @@ void CylindricalSolver::direct(Harmonic& h, Scratch& s) {
     factorise(diag, s.inv(nr), s.g(nr));
     thomas_solve(s.inv(nr), s.g(nr), w + k * line);
   }
-  s.z_transform.execute();
-  const double scale = 1.0 / (2 * nz);
+  dct4(s);
+  const double scale = 2.0 / nz;
   double* x = h.x.data();
   for (std::size_t n = 0; n < h.x.size(); ++n) x[n] = w[n] * scale;
   record(h, 0, residual2(h, s));

@@ -608,6 +608,7 @@ TEST(CylindricalSolver, InvalidOptionsAreRefused) {
                InputError);
   EXPECT_THROW(CylindricalSolver(g, with([](auto& o) { o.softening = 2.0; })), InputError);
   EXPECT_THROW(CylindricalSolver(g, with([](auto& o) { o.nz = 2; })), InputError);
+  EXPECT_THROW(CylindricalSolver(g, with([](auto& o) { o.nz = 17; })), InputError);  // odd
   EXPECT_THROW(CylindricalSolver(g, with([](auto& o) { o.nz = 10, o.hz = 0.1, o.zmax = 2.0; })), InputError);
   const CylindricalSolver tall(g, with([](auto& o) { o.zmax = 2.0; }));
   EXPECT_EQ(tall.domain().nz, 32);

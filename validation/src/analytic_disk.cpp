@@ -16,9 +16,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "diskgrav/error.hpp"
 
@@ -224,7 +228,7 @@ class Profile {
   virtual double phi(double r) const = 0;
   virtual double dphi_dr(double r) const = 0;
   virtual bool has_phi3d() const { return false; }
-  virtual double phi3d(double, double) const { return 0; }
+  virtual double phi3d(double, double) const { throw std::logic_error("phi3d not available"); }
   virtual std::string describe() const = 0;
   // sum_j wy_j sum_i wx_i sigma(dx_i^2 + dy_j^2): the tensor Gauss rule on a cell, in coordinates
   // relative to the centre (overridden where sigma separates).
@@ -819,9 +823,9 @@ class ComposedDisk final : public AnalyticDisk {
     for (const Component& c : parts_) {
       const double dx = x - c.cx, dy = y - c.cy, r = std::sqrt(dx * dx + dy * dy);
       if (r == 0) continue;
-      const double f = -c.profile->dphi_dr(r) / r;
-      g.x += f * dx;
-      g.y += f * dy;
+      const double f = -c.profile->dphi_dr(r) / r;  // infinite on the uniform disk's rim
+      if (dx != 0) g.x += f * dx;
+      if (dy != 0) g.y += f * dy;
     }
     return g;
   }

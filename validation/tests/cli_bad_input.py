@@ -29,8 +29,8 @@ def run(*args):
     return subprocess.run([exe, *args], capture_output=True, text=True, timeout=60)
 
 
-def expect_refused(name, args, fragment):
-    out = os.path.join(tmp, name + ".out.h5")
+def expect_refused(name, args, fragment, out=None):
+    out = out or os.path.join(tmp, name + ".out.h5")
     r = run("potential", *args, "--output", out, "--planner", "estimate")
     lines = r.stderr.strip().splitlines()
     left = [f for f in os.listdir(tmp) if f.startswith("." + name + ".out.h5") or f == name + ".out.h5"]
@@ -55,7 +55,7 @@ expect_refused("unknown_grid", ["--input", density(os.path.join(tmp, "polar.h5")
 expect_refused("unknown_kernel", ["--input", good, "--kernel", "gaussian"], "kernel")
 expect_refused("unknown_accel", ["--input", good, "--accel", "spectral"], "acceleration")
 expect_refused("softened_without_length", ["--input", good, "--kernel", "softened"], "softening")
-expect_refused("missing_folder", ["--input", good, "--output", os.path.join(tmp, "no", "dir", "x.h5")], "no")
+expect_refused("missing_folder", ["--input", good], "does not exist", out=os.path.join(tmp, "no", "dir", "x.h5"))
 # A grid too large for this machine's memory: a chunked dataset that is never written stays tiny on
 # disk; the program must refuse it from its shape, before reading or allocating.
 with h5py.File(os.path.join(tmp, "huge.h5"), "w") as f:

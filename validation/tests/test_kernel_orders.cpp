@@ -37,6 +37,9 @@ std::vector<Expectation> expectations() {
   return out;
 }
 
+// Test names carry the case; keep gtest's parameter printout to the same words.
+void PrintTo(const Expectation& e, std::ostream* os) { *os << e.disk << " " << e.kernel << " " << e.accel; }
+
 ErrorStats errors_at(const Expectation& e, int n) {
   const auto disk = make_disk(e.disk);
   const CartesianGrid grid = CartesianGrid::square(n, disk->extent());

@@ -47,7 +47,8 @@ struct SolveControl {
 
 struct CylindricalOptions {
   // Vertical grid: nz cells of height hz, zmax = nz hz. Defaults hz = hr, zmax = radius (PAPER.md 2.1,
-  // ours). Given two of them the third follows; zmax / hz is rounded to whole cells.
+  // ours). Given two of them the third follows; zmax / hz is rounded to an even number of cells (nz
+  // must be even, at least 4).
   int nz = 0;
   double zmax = 0;
   double hz = 0;
@@ -155,6 +156,7 @@ class CylindricalSolver final : public GravitySolver {
   void record(Harmonic& h, long iterations, double residual2) const;
   double harmonic_tolerance() const;
   void direct(Harmonic& h, Scratch& s);
+  void dct4(Scratch& s) const;
   double sweep(Harmonic& h, bool residual, Scratch& s) const;
   double residual2(const Harmonic& h, Scratch& s) const;
   void line_rhs(const Harmonic& h, int j, const double* x, double* f) const;
@@ -171,6 +173,7 @@ class CylindricalSolver final : public GravitySolver {
   int nharm_ = 0;
   // Coefficients of the flux-balance equations shared by every harmonic (see the .cpp).
   std::vector<double> a_in_, a_out_, c_, inv_r_, src_, cos_phi_, sin_phi_;
+  std::vector<double> twiddle_in_, twiddle_out_;  // the DCT-IV's nz/2 complex twiddles t1, t2
   std::vector<Harmonic> harmonics_;
   std::vector<Scratch> scratch_;
   FftwBuffer sigma_, sigma_hat_;  // sigma a[k*nr + i]; its spectrum [m][i] complex
