@@ -23,6 +23,7 @@ include(GNUInstallDirs)
 include(DiskgravDependencies)   # imported targets FFTW3::fftw3, FFTW3::omp, HDF5, OpenMP, ...
 include(DiskgravProvenance)     # generated build_info.cpp: git commit, flags, compiler
 include(DiskgravTesting)        # diskgrav_add_gtest()
+include(DiskgravLibrary)        # diskgrav_library()
 
 if(DISKGRAV_TESTS)
   enable_testing()

@@ -34,7 +34,8 @@ for ax, disk in zip(axes.flat, disks):
     ax.grid(True, which="both", alpha=0.3)
 for ax in list(axes.flat)[len(disks):]:
     ax.axis("off")
-axes.flat[0].legend(fontsize=7)
+handles = [plt.Line2D([], [], color=colors[k], marker="o", ms=4, label=k) for k in kernels]
+fig.legend(handles=handles, loc="lower right", fontsize=9, title="kernel", bbox_to_anchor=(0.98, 0.08))
 prov = doc.get("provenance", {})
 fig.suptitle(f"Cartesian convolution: speed vs accuracy ({prov.get('threads', '?')} threads, "
              f"{prov.get('cpu_model', '')}, commit {str(prov.get('git_commit', ''))[:10]})", fontsize=9)

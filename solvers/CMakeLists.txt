@@ -1,7 +1,7 @@
 # solvers/: grids, the GravitySolver interface, the FFTW layer, kernels and the backends (diskgrav::solvers),
 # and the file layer shared by every harness (diskgrav::io).
 
-add_library(diskgrav_solvers
+diskgrav_library(diskgrav_solvers solvers
   src/grid.cpp
   src/fftw.cpp
   src/green_kernel.cpp
@@ -9,29 +9,17 @@ add_library(diskgrav_solvers
   src/cartesian_solver.cpp
   src/memory.cpp
 )
-add_library(diskgrav::solvers ALIAS diskgrav_solvers)
-set_target_properties(diskgrav_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME diskgrav_solvers)
-target_include_directories(diskgrav_solvers PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
-target_compile_options(diskgrav_solvers PRIVATE -Wall -Wextra)
 
-add_library(diskgrav_io
+diskgrav_library(diskgrav_io io
   src/h5_file.cpp
   src/atomic_output.cpp
   src/provenance.cpp
   ${DISKGRAV_BUILD_INFO_CPP}
 )
-add_library(diskgrav::io ALIAS diskgrav_io)
-set_target_properties(diskgrav_io PROPERTIES EXPORT_NAME io OUTPUT_NAME diskgrav_io)
 add_dependencies(diskgrav_io diskgrav_build_info)
-target_include_directories(diskgrav_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(diskgrav_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(diskgrav_io PUBLIC nlohmann_json::nlohmann_json PRIVATE ${HDF5_C_LIBRARIES} FFTW3::fftw3 fmt::fmt)
-target_compile_options(diskgrav_io PRIVATE -Wall -Wextra)
 
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(solvers_tests

@@ -1,17 +1,11 @@
 # validation/: analytic disks, direct summation, the accuracy harness, and the `diskgrav` program.
 
-add_library(diskgrav_validation
+diskgrav_library(diskgrav_validation validation
   src/analytic_disk.cpp
   src/direct_sum.cpp
   src/accuracy.cpp
 )
-add_library(diskgrav::validation ALIAS diskgrav_validation)
-set_target_properties(diskgrav_validation PROPERTIES EXPORT_NAME validation OUTPUT_NAME diskgrav_validation)
-target_include_directories(diskgrav_validation PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(diskgrav_validation PUBLIC diskgrav_solvers nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
-target_compile_options(diskgrav_validation PRIVATE -Wall -Wextra)
 
 add_executable(diskgrav
   src/main.cpp

@@ -1,0 +1,11 @@
+# diskgrav_library(NAME EXPORT SOURCES...): one library of the suite, aliased diskgrav::EXPORT (the name
+# find_package users link), its public headers in include/ beside the CMakeLists that adds it.
+function(diskgrav_library name export)
+  add_library(${name} ${ARGN})
+  add_library(diskgrav::${export} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export} OUTPUT_NAME ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
