@@ -193,6 +193,24 @@ TEST(CylindricalSolver, SorConvergesToDirectSolution) {
   EXPECT_LE(max_rel_diff(sor.phi(), direct.phi()), 1e-9);
 }
 
+TEST(CylindricalSolver, ThreadCountDoesNotChangeTheAnswer) {
+  // Harmonics are independent and each is solved by one thread, so the result is bit for bit the same.
+  const CylindricalGrid g{24, 32, 1.0 / 24};
+  const auto sigma = random_density(g, 18, 11);
+  std::vector<double> phi[2];
+  long iterations[2];
+  for (int threads : {1, 2}) {
+    auto o = test_options();
+    o.threads = threads;
+    CylindricalSolver solver(g, o);
+    solver.load_grid(sigma);
+    iterations[threads - 1] = solver.solve().iterations;
+    phi[threads - 1].assign(solver.phi().begin(), solver.phi().end());
+  }
+  EXPECT_EQ(iterations[0], iterations[1]);
+  EXPECT_EQ(phi[0], phi[1]);
+}
+
 TEST(CylindricalSolver, DirectResidualBelow1e12FromAnyState) {
   const CylindricalGrid g{32, 32, 1.0 / 32};
   const auto first = random_density(g, 20, 1), second = random_density(g, 28, 2);
