@@ -7,6 +7,9 @@ diskgrav_library(diskgrav_solvers solvers
   src/green_kernel.cpp
   src/cloud_in_cell.cpp
   src/cartesian_solver.cpp
+  src/cylindrical_cic.cpp
+  src/multipole_boundary.cpp
+  src/cylindrical_solver.cpp
   src/memory.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
@@ -24,6 +27,7 @@ target_link_libraries(diskgrav_io PUBLIC nlohmann_json::nlohmann_json PRIVATE ${
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(solvers_tests
     SOURCES tests/test_green_kernel.cpp tests/test_cartesian_solver.cpp tests/test_cloud_in_cell.cpp
+            tests/test_cylindrical_solver.cpp
     LIBS diskgrav_solvers diskgrav_validation)
   # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else.
   diskgrav_add_gtest(solvers_alloc_tests

@@ -63,13 +63,15 @@ int eigenvalues_below(const std::vector<double>& d, const std::vector<double>& e
   return count;
 }
 
-// The k-th smallest eigenvalue (k from 0) in [lo, hi] by bisection on the Sturm count.
-double tridiagonal_eigenvalue(const std::vector<double>& d, const std::vector<double>& e2, int k, double lo, double hi) {
-  for (int it = 0; it < 200 && hi - lo > 1e-17 * std::max(1.0, std::abs(hi)); ++it) {
+// The k-th smallest eigenvalue (k from 0) in [lo, hi] by bisection on the Sturm count, down to the
+// last bit (the midpoint no longer moves).
+double tridiagonal_eigenvalue(const std::vector<double>& d, const std::vector<double>& e2, int k, double lo,
+                              double hi) {
+  for (;;) {
     const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) return mid;
     (eigenvalues_below(d, e2, mid) > k ? hi : lo) = mid;
   }
-  return 0.5 * (lo + hi);
 }
 
 void check_density(std::span<const double> sigma, int nr) {
@@ -176,8 +178,8 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
                      format_number(domain_.zc(nz - 1)) + "], the top cell centre");
   if (options_.threads < 0) throw InputError("threads must not be negative (0: all cores)");
   multipole_ = std::make_unique<MultipoleExpansion>(options_.multipole_order);
-  require_memory(memory_bytes(grid, options_), "cylindrical grid " + std::to_string(nr) + " x " +
-                                                   std::to_string(nphi) + " x " + std::to_string(nz));
+  require_memory(memory_bytes(grid, options_),
+                 "cylindrical grid " + std::to_string(nr) + " x " + std::to_string(nphi) + " x " + std::to_string(nz));
   threads_ = Fftw::resolve_threads(options_.threads);
   nharm_ = nphi / 2 + 1;
 
@@ -220,8 +222,7 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
     h.m = m;
     h.x = FftwBuffer(2 * static_cast<std::size_t>(nr) * nz);
     h.kdiag.resize(nr);
-    for (int i = 0; i < nr; ++i)
-      h.kdiag[i] = a_in_[i] + a_out_[i] * (i == nr - 1 ? 2 : 1) + double(m) * m * inv_r_[i];
+    for (int i = 0; i < nr; ++i) h.kdiag[i] = a_in_[i] + a_out_[i] * (i == nr - 1 ? 2 : 1) + double(m) * m * inv_r_[i];
     for (int kind = 0; kind < 3; ++kind) {
       h.diag[kind].resize(nr);
       h.inv[kind].resize(nr);
@@ -251,12 +252,12 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
   {
     Fftw::PlannerLock lock(threads_);
     const int n[] = {nphi};
-    ring_forward_ = FftwPlan(fftw_plan_many_dft_r2c(1, n, nr, sigma_.data(), nullptr, nr, 1, sigma_hat_.complex(),
-                                                    nullptr, nr, 1, flags));
-    side_forward_ = FftwPlan(fftw_plan_many_dft_r2c(1, n, nz, side_.data(), nullptr, nz, 1, side_hat_.complex(),
-                                                    nullptr, nz, 1, flags));
-    ring_backward_ = FftwPlan(fftw_plan_many_dft_c2r(1, n, nr, plane_hat_.complex(), nullptr, nr, 1, phi_.data(),
-                                                     nullptr, nr, 1, flags));
+    ring_forward_ = FftwPlan(
+        fftw_plan_many_dft_r2c(1, n, nr, sigma_.data(), nullptr, nr, 1, sigma_hat_.complex(), nullptr, nr, 1, flags));
+    side_forward_ = FftwPlan(
+        fftw_plan_many_dft_r2c(1, n, nz, side_.data(), nullptr, nz, 1, side_hat_.complex(), nullptr, nz, 1, flags));
+    ring_backward_ = FftwPlan(
+        fftw_plan_many_dft_c2r(1, n, nr, plane_hat_.complex(), nullptr, nr, 1, phi_.data(), nullptr, nr, 1, flags));
   }
   {
     // The z transforms run inside the per-harmonic threads, so each is planned single-threaded, and
@@ -265,9 +266,9 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
     Fftw::PlannerLock lock(1);
     const int n[] = {nz / 2};
     for (Scratch& s : scratch_)
-      s.column_fft = FftwPlan(fftw_plan_many_dft(1, n, 2 * nr, s.columns.complex(), nullptr, 1, nz / 2,
-                                                 s.columns.complex(), nullptr, 1, nz / 2, FFTW_FORWARD,
-                                                 flags | FFTW_NO_BUFFERING));
+      s.column_fft =
+          FftwPlan(fftw_plan_many_dft(1, n, 2 * nr, s.columns.complex(), nullptr, 1, nz / 2, s.columns.complex(),
+                                      nullptr, 1, nz / 2, FFTW_FORWARD, flags | FFTW_NO_BUFFERING));
   }
   bool planned = ring_forward_ && side_forward_ && ring_backward_;
   for (const Scratch& s : scratch_) planned = planned && static_cast<bool>(s.column_fft);
@@ -357,8 +358,7 @@ void CylindricalSolver::estimate_omega(Harmonic& h) const {
   const double mu = tridiagonal_eigenvalue(d, e2, 0, 0.0, hi);
   // rho_J: (mu + Dz)^-1/2 E (mu + Dz)^-1/2, eigenvalues in (-1, 1).
   std::vector<double> dz(nz, 0.0), f2(nz - 1);
-  for (int j = 0; j + 1 < nz; ++j)
-    f2[j] = 1 / ((mu + line_kind(j, nz) + 1) * (mu + line_kind(j + 1, nz) + 1));
+  for (int j = 0; j + 1 < nz; ++j) f2[j] = 1 / ((mu + line_kind(j, nz) + 1) * (mu + line_kind(j + 1, nz) + 1));
   h.rho_jacobi = tridiagonal_eigenvalue(dz, f2, nz - 1, 0.0, 1.0);
   h.optimal_omega = 2 / (1 + std::sqrt((1 - h.rho_jacobi) * (1 + h.rho_jacobi)));
 }
@@ -654,11 +654,12 @@ void CylindricalSolver::summarise_harmonics() {
   report_.iterations = iterations;
   report_.residual = source_norm2_ > 0 ? std::sqrt(r2 / source_norm2_) : 0.0;
   report_.converged = finite && (converged || report_.residual <= control_.tol);
-  if (!finite) throw SolveError("cylindrical solve produced a non-finite potential (residual " +
-                                format_number(report_.residual) + ")");
+  if (!finite)
+    throw SolveError("cylindrical solve produced a non-finite potential (residual " + format_number(report_.residual) +
+                     ")");
   if (worst && control_.method == SolveMethod::sor && control_.budget == 0)
-    throw SolveError("SOR did not converge for harmonic m = " + std::to_string(worst->m) + " within max_iter = " +
-                     std::to_string(control_.max_iter) + " sweeps: relative residual " +
+    throw SolveError("SOR did not converge for harmonic m = " + std::to_string(worst->m) +
+                     " within max_iter = " + std::to_string(control_.max_iter) + " sweeps: relative residual " +
                      format_number(worst->status.residual) + " > tol / sqrt(harmonics) = " +
                      format_number(harmonic_tolerance()) + " (omega " + format_number(worst->omega) + ")");
 }
@@ -720,15 +721,16 @@ const HarmonicStatus& CylindricalSolver::solve_harmonic(int m) {
   prepare_sources();
   solve_one(h, scratch_[0]);
   if (!h.status.converged && control_.method == SolveMethod::sor && control_.budget == 0)
-    throw SolveError("SOR did not converge for harmonic m = " + std::to_string(m) + " within max_iter = " +
-                     std::to_string(control_.max_iter) + " sweeps: relative residual " +
+    throw SolveError("SOR did not converge for harmonic m = " + std::to_string(m) +
+                     " within max_iter = " + std::to_string(control_.max_iter) + " sweeps: relative residual " +
                      format_number(h.status.residual));
   return h.status;
 }
 
 void CylindricalSolver::potential_at_height(double z, std::span<double> out) {
   if (!(z >= 0 && z <= domain_.zc(domain_.nz - 1)))
-    throw InputError("height " + format_number(z) + " lies outside [0, " + format_number(domain_.zc(domain_.nz - 1)) + "]");
+    throw InputError("height " + format_number(z) + " lies outside [0, " + format_number(domain_.zc(domain_.nz - 1)) +
+                     "]");
   if (out.size() != grid().cells()) throw InputError("potential_at_height: output length differs from the cells");
   plane_spectrum(z);
   inverse_transform(level_.data());

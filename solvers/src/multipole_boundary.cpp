@@ -33,7 +33,8 @@ void legendre_over_sin(int L, double x, double* q) {
     q[m * (L + 1) + m] = qmm;
     if (m + 1 <= L) q[(m + 1) * (L + 1) + m] = x * (2 * m + 1) * qmm;
     for (int l = m + 2; l <= L; ++l)
-      q[l * (L + 1) + m] = (x * (2 * l - 1) * q[(l - 1) * (L + 1) + m] - (l + m - 1) * q[(l - 2) * (L + 1) + m]) / (l - m);
+      q[l * (L + 1) + m] =
+          (x * (2 * l - 1) * q[(l - 1) * (L + 1) + m] - (l + m - 1) * q[(l - 2) * (L + 1) + m]) / (l - m);
   }
 }
 
@@ -50,7 +51,7 @@ MultipoleExpansion::MultipoleExpansion(int order) : order_(order) {
   legendre_over_sin(order, 0.0, q.data());
   for (int l = 0; l <= order; ++l)
     for (int m = (l % 2); m <= l; m += 2) {  // l + m even: the rest vanish in the plane
-      double ratio = 1;                       // (l - m)! / (l + m)!
+      double ratio = 1;                      // (l - m)! / (l + m)!
       for (int f = l - m + 1; f <= l + m; ++f) ratio /= f;
       coeff_[index(l, m)] = (m == 0 ? 1.0 : 2.0) * ratio * q[index(l, m)];
     }
@@ -109,9 +110,8 @@ void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const doubl
     // maximum sits at an end of the radial range and at the angle nearest to cphi + pi.
     const double pa = g.phic(k) - 0.5 * g.hphi(), pb = g.phic(k) + 0.5 * g.hphi();
     const double opposite = std::remainder(cphi + std::numbers::pi - g.phic(k), 2 * std::numbers::pi);
-    const double cos_min = std::abs(opposite) <= 0.5 * g.hphi()
-                               ? -1.0
-                               : std::min(std::cos(pa - cphi), std::cos(pb - cphi));
+    const double cos_min =
+        std::abs(opposite) <= 0.5 * g.hphi() ? -1.0 : std::min(std::cos(pa - cphi), std::cos(pb - cphi));
     for (const double r : {imin * g.hr, (imax + 1) * g.hr})
       mass_radius_ = std::max(mass_radius_, std::sqrt(std::max(0.0, r * r + cr * cr - 2 * r * cr * cos_min)));
   }

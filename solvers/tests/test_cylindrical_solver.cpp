@@ -151,7 +151,8 @@ TEST(CylindricalSolver, SofteningReadsThePotentialAtHeightEps) {
   solver.load_profile(*disk);
   solver.solve();
   // The thin disk softened as 1/sqrt(r^2 + eps^2) is the potential at height eps.
-  const auto err = plane_errors(solver, solver.phi(), [&](double x, double y) { return disk->phi3d(x, y, o.softening); });
+  const auto err =
+      plane_errors(solver, solver.phi(), [&](double x, double y) { return disk->phi3d(x, y, o.softening); });
   EXPECT_LE(err.max_rel, 4e-3);  // the in-plane error of this grid is 3e-3
   // And it differs from the unsoftened in-plane potential by far more than that.
   const auto plain = plane_errors(solver, solver.phi(), [&](double x, double y) { return disk->phi(x, y); });
@@ -159,7 +160,7 @@ TEST(CylindricalSolver, SofteningReadsThePotentialAtHeightEps) {
 }
 
 TEST(CylindricalSolver, ClumpsNonAxisymmetricWithinBound) {
-  const auto disk = make_disk("clumps");  // off-centre Gaussian clumps on a Maclaurin-type disk of radius 1
+  const auto disk = make_disk("clumps");       // off-centre Gaussian clumps on a Maclaurin-type disk of radius 1
   const CylindricalGrid g{64, 128, 2.0 / 64};  // the paper's cylinder: twice the disk radius
   CylindricalSolver solver(g, test_options());
   solver.load_profile(*disk);
@@ -272,8 +273,8 @@ TEST(CylindricalSolver, WarmStartAfterOneCellRotationNeedsFarFewerIterations) {
 // Iterations to tolerance from a cold start versus omega, for one harmonic: a coarse scan over (0, 2),
 // then a fine one around its best. Sweeps beyond `cap` count as not optimal.
 struct Scan {
-  double best = 0;          // omega with the fewest iterations (the first of a plateau)
-  double plateau_end = 0;   // last omega with that count
+  double best = 0;         // omega with the fewest iterations (the first of a plateau)
+  double plateau_end = 0;  // last omega with that count
   long iterations = 0;
 };
 Scan scan_omega(CylindricalSolver& s, int m, long cap) {
@@ -291,8 +292,10 @@ Scan scan_omega(CylindricalSolver& s, int m, long cap) {
   Scan scan{0, 0, cap + 1};
   auto visit = [&](double w) {
     const long n = iterations(w);
-    if (n < scan.iterations) scan = {w, w, n};
-    else if (n == scan.iterations) scan.plateau_end = w;
+    if (n < scan.iterations)
+      scan = {w, w, n};
+    else if (n == scan.iterations)
+      scan.plateau_end = w;
   };
   for (int n = 1; n < 100; ++n) visit(0.02 * n);
   const double centre = scan.best;
@@ -410,12 +413,10 @@ TEST(MultipoleBoundary, OrderTwoIsMacCullagh) {
     const double maccullagh = -M / rho - (Ix + Iy + Iz - 3 * I0) / (2 * rho * rho * rho);
     EXPECT_NEAR(e.potential(p[0], p[1], p[2]), maccullagh, 1e-13 * std::abs(maccullagh));
   }
-  EXPECT_NEAR(e.mass(), [&] {
-    double m = 0;
-    for (int k = 0; k < g.nphi; ++k)
-      for (int i = 0; i < g.nr; ++i) m += sigma[k * g.nr + i] * g.cell_area(i);
-    return m;
-  }(), 1e-14);
+  double mass = 0;
+  for (int k = 0; k < g.nphi; ++k)
+    for (int i = 0; i < g.nr; ++i) mass += sigma[k * g.nr + i] * g.cell_area(i);
+  EXPECT_NEAR(e.mass(), mass, 1e-14);
 }
 
 // The boundary the expansion approximates: the potential of the cell masses summed directly.
@@ -468,7 +469,8 @@ TEST(CylindricalSolver, HigherMultipoleOrderIsMoreAccurate) {
     const double boundary_error = max_rel_diff(solver.phi(), reference.phi());
     EXPECT_LT(boundary_error, 0.5 * previous) << "order " << order;
     previous = boundary_error;
-    const double vs_exact = plane_errors(solver, solver.phi(), [&](double x, double y) { return disk->phi(x, y); }).l2_rel;
+    const double vs_exact =
+        plane_errors(solver, solver.phi(), [&](double x, double y) { return disk->phi(x, y); }).l2_rel;
     (order == 2 ? first_vs_exact : last_vs_exact) = vs_exact;
   }
   EXPECT_LT(last_vs_exact, 0.7 * first_vs_exact);

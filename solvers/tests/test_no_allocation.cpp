@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
 
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
@@ -94,6 +95,44 @@ TEST(Solves, CounterSeesAnAllocation) {
   std::free(p);
   fftw_free(q);
   EXPECT_EQ(allocations.load(), 2);
+}
+
+// The cylindrical solver in the modes SPH runs use: tolerance (warm), fixed budget, and a deposit.
+TEST(Solves, CylindricalSorSolvesAllocateNothing) {
+  const CylindricalGrid g{24, 32, 1.0 / 24};
+  CylindricalOptions o;
+  o.planner = Planner::estimate;
+  o.threads = 2;
+  o.nz = 24;
+  o.control.tol = 1e-6;
+  CylindricalSolver solver(g, o);
+  std::vector<double> sigma(g.cells());
+  for (int k = 0; k < g.nphi; ++k)
+    for (int i = 0; i < g.nr; ++i) {
+      const double r = g.rc(i);
+      sigma[k * g.nr + i] = r < 0.7 ? (1 - r / 0.7) * (1 + 0.2 * std::cos(2 * g.phic(k))) : 0.0;
+    }
+  const double x[] = {0.1, -0.2}, y[] = {0.3, 0.05}, m[] = {0.5, 0.25};
+  solver.load_grid(sigma);
+  solver.solve();
+  solver.solve_accelerations();
+  SolveControl budget = o.control;
+  budget.budget = 5;
+
+  allocations = 0;
+  armed = true;
+  for (int rep = 0; rep < 2; ++rep) {
+    solver.load_grid(sigma);
+    solver.solve();
+    solver.solve_accelerations();
+    solver.deposit({x, y, m});
+    solver.set_control(budget);
+    solver.solve();
+    solver.solve_accelerations();
+    solver.set_control(o.control);
+  }
+  armed = false;
+  EXPECT_EQ(allocations.load(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Accel, Solves, ::testing::Values(AccelMethod::finite_difference, AccelMethod::kernel),

@@ -66,8 +66,8 @@ struct CylindricalOptions {
 
 // Outcome of one harmonic's last solve.
 struct HarmonicStatus {
-  long iterations = 0;  // SOR sweeps (0 for the direct method)
-  double residual = 0;  // this harmonic's share of the global relative residual, ||b_m - A x_m|| / ||b||
+  long iterations = 0;    // SOR sweeps (0 for the direct method)
+  double residual = 0;    // this harmonic's share of the global relative residual, ||b_m - A x_m|| / ||b||
   bool converged = true;  // share <= tol / sqrt(harmonics), so that the global residual meets tol
 };
 
@@ -86,6 +86,7 @@ class CylindricalSolver final : public GravitySolver {
 
   const CylindricalGrid& grid() const { return domain_.plane; }
   const CylinderDomain& domain() const { return domain_; }
+  // The options given at construction; control() holds the current solve control.
   const CylindricalOptions& settings() const { return options_; }
   double setup_seconds() const { return setup_seconds_; }
 
@@ -133,8 +134,7 @@ class CylindricalSolver final : public GravitySolver {
   std::span<const double> phi() const override { return phi_.span(); }
   std::span<const double> accel(int component) const override;
   std::string_view accel_name(int component) const override { return component == 0 ? "gr" : "gphi"; }
-  void interpolate(std::span<const Vec2> points, std::span<double> phi,
-                   std::span<Vec2> g) const override;
+  void interpolate(std::span<const Vec2> points, std::span<double> phi, std::span<Vec2> g) const override;
 
  private:
   struct Harmonic;  // one harmonic's line matrices and solution, defined in the .cpp

@@ -69,8 +69,8 @@ class MultipoleExpansion {
   std::size_t index(int l, int m) const { return static_cast<std::size_t>(l) * (order_ + 1) + m; }
 
   int order_;
-  std::vector<double> coeff_;     // eps_m (l-m)!/(l+m)! P_l^m(0), zero for l + m odd
-  std::vector<double> re_, im_;   // B_lm
+  std::vector<double> coeff_;    // eps_m (l-m)!/(l+m)! P_l^m(0), zero for l + m odd
+  std::vector<double> re_, im_;  // B_lm
   double mass_ = 0;
   Vec2 centre_;
   double mass_radius_ = 0;
