@@ -1,6 +1,7 @@
 // `diskgrav potential`: the potential and accelerations of a density grid read from HDF5, written to
-// HDF5 atomically (DESIGN.md "Files"). Every input is checked before the solve; nothing is written on
-// any error.
+// HDF5 atomically (DESIGN.md "Files"). The grid attribute picks the backend (Cartesian convolution or
+// cylindrical angular FFT + SOR). Every input is checked before the solve; nothing is written on any
+// error.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 #include "commands.hpp"
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/cartesian_solver.hpp"
-#include "diskgrav/cloud_in_cell.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/h5_file.hpp"
 #include "diskgrav/memory.hpp"
@@ -25,6 +26,13 @@ struct PotentialArgs {
   double softening = 0;
   int threads = 0;
   bool verbose = false;
+  // Cylindrical options (issue text: --nz --zmax --multipole-order --omega --tol --max-iter --budget
+  // --method --cold --softening).
+  int nz = 0, multipole_order = 2;
+  double zmax = 0, omega = 0, tol = 1e-8;
+  long max_iter = 20000, budget = 0;
+  std::string method = "sor";
+  bool cold = false;
 };
 
 double positive_attribute(const H5File& f, const std::string& name) {
@@ -40,94 +48,182 @@ double finite_attribute(const H5File& f, const std::string& name) {
   return v;
 }
 
-// Sample points: /points [n][2], each inside the interpolation region of the grid.
-std::vector<Vec2> read_points(const std::string& path, const CartesianGrid& grid) {
+// The shape of /sigma, [slow][fast], checked before anything is read.
+std::vector<std::size_t> density_shape(const H5File& in) {
+  const std::vector<std::size_t> shape = in.shape("/sigma");
+  if (shape.size() != 2)
+    throw InputError(fmt::format("{}: dataset '/sigma' has rank {}, expected 2", in.path().string(), shape.size()));
+  if (shape[0] < 3 || shape[1] < 3 || shape[0] > (1u << 30) || shape[1] > (1u << 30))
+    throw InputError(fmt::format("{}: dataset '/sigma' has shape [{}][{}]; each side must be 3 .. 2^30",
+                                 in.path().string(), shape[0], shape[1]));
+  return shape;
+}
+
+// Sample points: /points [n][2] (x, y). Points outside the solver's interpolation region are refused
+// by interpolate(), after the solve but before anything is written.
+std::vector<Vec2> read_points(const std::string& path) {
+  if (path.empty()) return {};
   const H5File f = H5File::open_read(path);
   const Array2D a = f.read_2d("/points");
   if (a.cols != 2)
     throw InputError(fmt::format("{}: dataset '/points' has shape [{}][{}], expected [n][2]", path, a.rows, a.cols));
   std::vector<Vec2> pts(a.rows);
-  for (std::size_t n = 0; n < a.rows; ++n) {
-    pts[n] = {a.data[2 * n], a.data[2 * n + 1]};
-    if (!cic_stencil(grid, pts[n].x, pts[n].y))
-      throw InputError(fmt::format("{}: point {} at ({}, {}) lies outside the grid's interpolation region", path, n,
-                                   pts[n].x, pts[n].y));
-  }
+  for (std::size_t n = 0; n < a.rows; ++n) pts[n] = {a.data[2 * n], a.data[2 * n + 1]};
   return pts;
 }
 
-void run_potential(const PotentialArgs& args) {
-  // 1. Everything the run needs, checked before any work.
-  const H5File in = H5File::open_read(args.input);
-  const std::string grid_kind = in.read_string("grid");
-  if (grid_kind == "cylindrical")
-    throw InputError(args.input + ": cylindrical grids need the cylindrical solver, not built in this version");
-  if (grid_kind != "cartesian")
-    throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'", args.input, grid_kind));
-  // The shape first: a grid too large for memory is refused before anything is read or allocated.
-  const std::vector<std::size_t> shape = in.shape("/sigma");
-  if (shape.size() != 2)
-    throw InputError(fmt::format("{}: dataset '/sigma' has rank {}, expected 2 ([ny][nx])", args.input, shape.size()));
-  if (shape[0] < 3 || shape[1] < 3 || shape[0] > (1u << 30) || shape[1] > (1u << 30))
-    throw InputError(fmt::format("{}: dataset '/sigma' has shape [{}][{}]; each side must be 3 .. 2^30", args.input,
-                                 shape[0], shape[1]));
-  CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
-                     finite_attribute(in, "y0"), positive_attribute(in, "hx"), positive_attribute(in, "hy")};
+// A backend made from the input file and the options, with what the output needs to describe it.
+struct Backend {
+  std::unique_ptr<GravitySolver> solver;
+  double setup_seconds = 0;
+  std::size_t padded_nx = 0, padded_ny = 0;  // Cartesian: the padded grid of the reference pair
+  std::function<void(H5File&)> write_grid;   // coordinates and grid attributes of the output
+};
+
+Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std::vector<std::size_t>& shape) {
+  const CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
+                           finite_attribute(in, "y0"), positive_attribute(in, "hx"), positive_attribute(in, "hy")};
   grid.validate();
   CartesianOptions options;
   options.kernel = parse_kernel(args.kernel, args.softening);
   options.accel = parse_accel(args.accel);
   options.planner = parse_planner(args.planner);
   options.threads = args.threads;
-  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or positive");
   require_memory(CartesianSolver::memory_bytes(grid, options) + grid.cells() * sizeof(double),
                  fmt::format("Cartesian grid {} x {} (with the density read from {})", grid.nx, grid.ny, args.input));
-  const Array2D sigma = in.read_2d("/sigma");
-  const std::vector<Vec2> points = args.sample.empty() ? std::vector<Vec2>{} : read_points(args.sample, grid);
+  auto solver = std::make_unique<CartesianSolver>(grid, options);
+  Backend b;
+  b.setup_seconds = solver->setup_seconds();
+  b.padded_nx = 2 * grid.nx;
+  b.padded_ny = 2 * grid.ny;
+  b.write_grid = [grid, options](H5File& f) {
+    std::vector<double> x(grid.nx), y(grid.ny);
+    for (int i = 0; i < grid.nx; ++i) x[i] = grid.xc(i);
+    for (int j = 0; j < grid.ny; ++j) y[j] = grid.yc(j);
+    f.write("/x", x, {x.size()});
+    f.write("/y", y, {y.size()});
+    f.attribute("grid", std::string("cartesian"));
+    f.attribute("x0", grid.x0);
+    f.attribute("y0", grid.y0);
+    f.attribute("hx", grid.hx);
+    f.attribute("hy", grid.hy);
+    f.attribute("kernel", std::string(kernel_name(options.kernel.kind)));
+    f.attribute("softening", options.kernel.softening);
+    f.attribute("accel", std::string(accel_method_name(options.accel)));
+  };
+  b.solver = std::move(solver);
+  return b;
+}
+
+Backend cylindrical_backend(const PotentialArgs& args, const H5File& in, const std::vector<std::size_t>& shape) {
+  const CylindricalGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), positive_attribute(in, "hr")};
+  grid.validate();
+  CylindricalOptions o;
+  o.nz = args.nz;
+  o.zmax = args.zmax;
+  o.multipole_order = args.multipole_order;
+  o.omega = args.omega;
+  o.softening = args.softening;
+  o.threads = args.threads;
+  o.planner = parse_planner(args.planner);
+  o.control.method = parse_solve_method(args.method);
+  o.control.start = args.cold ? StartMode::cold : StartMode::warm;
+  o.control.tol = args.tol;
+  o.control.max_iter = args.max_iter;
+  o.control.budget = args.budget;
+  o.control.validate();
+  if (args.omega != 0 && !(args.omega > 0 && args.omega < 2))
+    throw InputError(fmt::format("--omega {} is outside (0, 2), where SOR converges", args.omega));
+  require_memory(CylindricalSolver::memory_bytes(grid, o) + grid.cells() * sizeof(double),
+                 fmt::format("cylindrical grid {} x {} (with the density read from {})", grid.nr, grid.nphi, args.input));
+  auto solver = std::make_unique<CylindricalSolver>(grid, o);
+  Backend b;
+  b.setup_seconds = solver->setup_seconds();
+  const CylindricalSolver* cyl = solver.get();
+  b.write_grid = [grid, cyl](H5File& f) {
+    std::vector<double> r(grid.nr), phi(grid.nphi), omega(cyl->harmonic_count());
+    std::vector<std::int64_t> iterations(cyl->harmonic_count());
+    for (int i = 0; i < grid.nr; ++i) r[i] = grid.rc(i);
+    for (int k = 0; k < grid.nphi; ++k) phi[k] = grid.phic(k);
+    for (int m = 0; m < cyl->harmonic_count(); ++m) {
+      omega[m] = cyl->omega(m);
+      iterations[m] = cyl->harmonic_status(m).iterations;
+    }
+    f.write("/r", r, {r.size()});
+    f.write("/phi_angle", phi, {phi.size()});
+    f.write("/sor_omega_per_harmonic", omega, {omega.size()});
+    f.write("/iterations_per_harmonic", iterations, {iterations.size()});
+    const auto& s = cyl->settings();
+    f.attribute("grid", std::string("cylindrical"));
+    f.attribute("hr", grid.hr);
+    f.attribute("nz", static_cast<std::int64_t>(cyl->domain().nz));
+    f.attribute("hz", cyl->domain().hz);
+    f.attribute("zmax", cyl->domain().zmax());
+    f.attribute("multipole_order", static_cast<std::int64_t>(s.multipole_order));
+    f.attribute("method", std::string(solve_method_name(cyl->control().method)));
+    f.attribute("sor_omega", s.omega > 0 ? s.omega : cyl->omega(0));
+    f.attribute("softening", s.softening);
+    f.attribute("budget", static_cast<std::int64_t>(cyl->control().budget));
+    f.attribute("tol", cyl->control().tol);
+  };
+  b.solver = std::move(solver);
+  return b;
+}
+
+void run_potential(const PotentialArgs& args) {
+  // 1. Everything the run needs, checked before any work.
+  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or positive");
+  const H5File in = H5File::open_read(args.input);
+  const std::string kind = in.read_string("grid");
+  if (kind != "cartesian" && kind != "cylindrical")
+    throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'", args.input, kind));
+  const std::vector<std::size_t> shape = density_shape(in);
+  const std::vector<Vec2> points = read_points(args.sample);
   AtomicOutput out(args.output);  // checks the output folder now
+  Backend backend = kind == "cartesian" ? cartesian_backend(args, in, shape) : cylindrical_backend(args, in, shape);
+  GravitySolver& solver = *backend.solver;
+  const Array2D sigma = in.read_2d("/sigma");
 
   // 2. Solve.
-  CartesianSolver solver(grid, options);
   solver.load_grid(sigma.data);  // refuses non-finite or negative sigma
   const SolveReport report = solver.solve();
   const SolveReport accel_report = solver.solve_accelerations();
   std::vector<double> phi_at(points.size());
   std::vector<Vec2> g_at(points.size());
-  solver.interpolate(points, phi_at, g_at);
+  solver.interpolate(points, phi_at, g_at);  // refuses points outside the grid
 
   if (args.verbose) {
-    // Median of five more solves of the same density (each consumes its load), against the median
-    // of five bare pairs measured in this process with the same planner and threads.
-    std::vector<double> times;
-    for (int rep = 0; rep < 5; ++rep) {
-      solver.load_grid(sigma.data);
-      times.push_back(solver.solve().seconds);
-    }
-    std::sort(times.begin(), times.end());
-    const double median = times[2];
     std::string phases;
     for (std::size_t p = 0; p < report.phases; ++p)
       phases += fmt::format("{}{} {:.4f}", p ? ", " : "", report.phase[p].name, report.phase[p].seconds);
-    const double pair = time_fftw_pair(2 * grid.nx, 2 * grid.ny, options.planner, options.threads);
-    fmt::print(stderr, "solve {:.4f} s, median of 5: {:.4f} s (first: {}); accelerations {:.4f} s; setup {:.3f} s\n",
-               report.seconds, median, phases, accel_report.seconds, solver.setup_seconds());
-    fmt::print(stderr, "bare FFTW r2c + c2r pair on the padded {} x {} grid, median of 5: {:.4f} s; "
-               "solve / pair = {:.2f}\n", 2 * grid.nx, 2 * grid.ny, pair, median / pair);
+    fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s\n",
+               report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
+               backend.setup_seconds);
+    if (backend.padded_nx > 0) {
+      // Median of five more solves of the same density (each consumes its load), against the median
+      // of five bare pairs measured in this process with the same planner and threads.
+      std::vector<double> times;
+      for (int rep = 0; rep < 5; ++rep) {
+        solver.load_grid(sigma.data);
+        times.push_back(solver.solve().seconds);
+      }
+      std::sort(times.begin(), times.end());
+      const double pair = time_fftw_pair(static_cast<int>(backend.padded_nx), static_cast<int>(backend.padded_ny),
+                                         parse_planner(args.planner), args.threads);
+      fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, median "
+                 "of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny, pair,
+                 times[2] / pair);
+    }
     fmt::print(stderr, "peak resident memory {}\n", format_bytes(peak_rss_bytes()));
   }
 
   // 3. Write: everything into the temporary file, then one rename.
   {
     H5File f = H5File::create(out.temp_path());
-    const std::vector<std::size_t> shape{sigma.rows, sigma.cols};
-    f.write("/phi", solver.phi(), shape);
-    f.write("/gx", solver.accel(0), shape);
-    f.write("/gy", solver.accel(1), shape);
-    std::vector<double> x(grid.nx), y(grid.ny);
-    for (int i = 0; i < grid.nx; ++i) x[i] = grid.xc(i);
-    for (int j = 0; j < grid.ny; ++j) y[j] = grid.yc(j);
-    f.write("/x", x, {x.size()});
-    f.write("/y", y, {y.size()});
+    const std::vector<std::size_t> field_shape{sigma.rows, sigma.cols};
+    f.write("/phi", solver.phi(), field_shape);
+    f.write("/" + std::string(solver.accel_name(0)), solver.accel(0), field_shape);
+    f.write("/" + std::string(solver.accel_name(1)), solver.accel(1), field_shape);
     if (!points.empty()) {
       std::vector<double> g(2 * points.size());
       for (std::size_t n = 0; n < points.size(); ++n) {
@@ -137,24 +233,19 @@ void run_potential(const PotentialArgs& args) {
       f.write("/phi_at", phi_at, {points.size()});
       f.write("/g_at", g, {points.size(), 2});
     }
-    f.attribute("grid", std::string("cartesian"));
-    f.attribute("x0", grid.x0);
-    f.attribute("y0", grid.y0);
-    f.attribute("hx", grid.hx);
-    f.attribute("hy", grid.hy);
+    backend.write_grid(f);
     f.attribute("solver", std::string(solver.name()));
     f.attribute("options", solver.options());
-    f.attribute("kernel", std::string(kernel_name(options.kernel.kind)));
-    f.attribute("softening", options.kernel.softening);
     f.attribute("sampling", std::string(sampling_name(solver.sampling())));
-    f.attribute("accel", std::string(accel_method_name(options.accel)));
-    f.attribute("planner", std::string(planner_name(options.planner)));
+    f.attribute("planner", args.planner);
     f.attribute("iterations", static_cast<std::int64_t>(report.iterations));
+    f.attribute("residual", report.residual);
+    f.attribute("converged", static_cast<std::int64_t>(report.converged ? 1 : 0));
     f.attribute("seconds", report.seconds);
     f.attribute("accel_seconds", accel_report.seconds);
-    f.attribute("setup_seconds", solver.setup_seconds());
+    f.attribute("setup_seconds", backend.setup_seconds);
     f.attribute("mass", solver.loaded_mass());
-    write_attributes(f, collect_provenance(Fftw::resolve_threads(options.threads)));
+    write_attributes(f, collect_provenance(Fftw::resolve_threads(args.threads)));
     f.close();
   }
   out.commit();
@@ -165,17 +256,36 @@ void run_potential(const PotentialArgs& args) {
 void add_potential_command(CLI::App& app) {
   auto args = std::make_shared<PotentialArgs>();
   CLI::App* cmd = app.add_subcommand("potential", "Potential and accelerations of a density grid (HDF5 in, HDF5 out)");
-  cmd->add_option("--input", args->input, "density file: /sigma [ny][nx] with grid, x0, y0, hx, hy attributes")->required();
+  cmd->add_option("--input", args->input,
+                  "density file: /sigma [ny][nx] with grid=cartesian, x0, y0, hx, hy, or [nphi][nr] with "
+                  "grid=cylindrical, hr")
+      ->required();
   cmd->add_option("--output", args->output, "potential file, written atomically")->required();
-  cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")->capture_default_str();
-  cmd->add_option("--softening", args->softening, "softening length of the softened kernel");
-  cmd->add_option("--accel", args->accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
-      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "threads (0: all cores)")->capture_default_str();
   cmd->add_option("--planner", args->planner, "FFTW planner: estimate, measure, patient, exhaustive, wisdom-only")
       ->capture_default_str();
   cmd->add_option("--sample", args->sample, "points file: /points [n][2]; adds /phi_at and /g_at");
-  cmd->add_flag("--verbose", args->verbose, "print the solve's phases and the bare FFTW pair time");
+  cmd->add_option("--softening", args->softening,
+                  "Cartesian: softening length of the softened kernel; cylindrical: Phi read at z = softening");
+  cmd->add_flag("--verbose", args->verbose, "print the solve's phases (and, Cartesian, the bare FFTW pair time)");
+  auto* cart = "Cartesian grids";
+  cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")
+      ->capture_default_str()->group(cart);
+  cmd->add_option("--accel", args->accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
+      ->capture_default_str()->group(cart);
+  auto* cyl = "Cylindrical grids";
+  cmd->add_option("--nz", args->nz, "cells above the plane (default: zmax / hr)")->group(cyl);
+  cmd->add_option("--zmax", args->zmax, "cylinder height (default: its radius nr hr)")->group(cyl);
+  cmd->add_option("--multipole-order", args->multipole_order, "order of the boundary's multipole expansion")
+      ->capture_default_str()->group(cyl);
+  cmd->add_option("--omega", args->omega, "SOR over-relaxation in (0, 2) (default: each harmonic's optimum)")
+      ->group(cyl);
+  cmd->add_option("--tol", args->tol, "relative residual to stop at")->capture_default_str()->group(cyl);
+  cmd->add_option("--max-iter", args->max_iter, "sweeps per harmonic before the solve fails")
+      ->capture_default_str()->group(cyl);
+  cmd->add_option("--budget", args->budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
+  cmd->add_option("--method", args->method, "sor or direct")->capture_default_str()->group(cyl);
+  cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl);
   cmd->callback([args] { run_potential(*args); });
 }
 

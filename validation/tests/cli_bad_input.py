@@ -68,6 +68,42 @@ with h5py.File(pts, "w") as f:
     f["points"] = np.array([[0.0, 0.0], [5.0, 0.0]])
 expect_refused("sample_outside", ["--input", good, "--sample", pts], "outside")
 
+# Cylindrical inputs: /sigma [nphi][nr] with grid = "cylindrical", hr.
+def cylinder(path, edge=False):
+    nr, nphi, hr = 24, 32, 0.05
+    r = (np.arange(nr) + 0.5) * hr
+    s = np.tile(np.where(r < 0.8, np.sqrt(np.clip(1 - (r / 0.8) ** 2, 0, None)), 0.0), (nphi, 1))
+    if edge:
+        s[:, -1] = 0.1  # mass in the outermost ring: the multipole boundary is invalid
+    with h5py.File(path, "w") as f:
+        f["sigma"] = s
+        f.attrs["grid"] = "cylindrical"
+        f.attrs["hr"] = hr
+    return path
+
+
+cyl = cylinder(os.path.join(tmp, "cyl.h5"))
+expect_refused("omega_above_two", ["--input", cyl, "--omega", "2.0"], "omega")
+expect_refused("omega_negative", ["--input", cyl, "--omega", "-0.5"], "omega")
+expect_refused("tolerance_zero", ["--input", cyl, "--tol", "0"], "tolerance")
+expect_refused("sor_not_converging", ["--input", cyl, "--max-iter", "2"], "did not converge")
+expect_refused("mass_on_outer_ring", ["--input", cylinder(os.path.join(tmp, "edge.h5"), edge=True)], "outermost ring")
+expect_refused("cylinder_without_hr", ["--input", density(os.path.join(tmp, "nohr.h5"), grid="cylindrical")], "hr")
+out = os.path.join(tmp, "cyl.out.h5")
+r = run("potential", "--input", cyl, "--output", out, "--planner", "estimate", "--budget", "3")
+if r.returncode != 0:
+    failures.append(f"cylindrical budget run failed: {r.stderr}")
+else:
+    with h5py.File(out) as f:
+        for d in ["phi", "gr", "gphi", "r", "phi_angle"]:
+            if d not in f:
+                failures.append(f"cylindrical output lacks /{d}")
+        for a in ["iterations", "residual", "converged", "sor_omega", "hr", "nz", "method", "multipole_order"]:
+            if a not in f.attrs:
+                failures.append(f"cylindrical output lacks attribute {a}")
+        if f.attrs["iterations"] != 3 * 17:  # exactly the budget for each of the nphi/2 + 1 harmonics
+            failures.append(f"budget mode ran {f.attrs['iterations']} sweeps, expected {3 * 17}")
+
 # The good input: exit 0 and the documented layout.
 out = os.path.join(tmp, "good.out.h5")
 with h5py.File(pts, "w") as f:
@@ -89,5 +125,6 @@ else:
 
 for f in failures:
     print("FAIL", f)
-print(f"{17 - min(len(failures), 17)} passed, {len(failures)} failed")
+checks = 24
+print(f"{checks - min(len(failures), checks)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
