@@ -19,18 +19,21 @@ def fmt_order(o):
     return "" if o is None or (isinstance(o, float) and math.isnan(o)) else f"{o:.2f}"
 
 
-lines = [f"| disk | kernel | n | relative L2 error of Phi | order | force error p90 | order | solve s | solve / FFTW pair |",
-         "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+lines = ["| solver | disk | kernel / method | n | grid | relative L2 error of Phi | order | force error p90 | order "
+         "| solve s |", "|---|---|---|---:|---|---:|---:|---:|---:|---:|"]
+# Per solver its finest resolution.
+finest = {s: max(r["n"] for r in rows if r.get("solver", "cartesian") == s) for s in {r.get("solver", "cartesian") for r in rows}}
 for r in rows:
-    if r["n"] != nmax:
+    solver = r.get("solver", "cartesian")
+    if r["n"] != finest[solver]:
         continue
-    lines.append(f"| {r['disk']} | {r['kernel']} | {r['n']} | {r['phi_l2']:.2e} | {fmt_order(r['order_phi'])} | "
-                 f"{r['g_p90']:.2e} | {fmt_order(r['order_g90'])} | {r['solve_seconds']:.3f} | "
-                 f"{r['solve_seconds'] / r['fftw_pair_seconds']:.2f} |")
+    lines.append(f"| {solver} | {r['disk']} | {r['kernel']} | {r['n']} | {r.get('grid', '')} | {r['phi_l2']:.2e} | "
+                 f"{fmt_order(r['order_phi'])} | {r['g_p90']:.2e} | {fmt_order(r['order_g90'])} | "
+                 f"{r['solve_seconds']:.3f} |")
 prov = doc["provenance"]
 caption = (f"Measured by `scripts/run` (`diskgrav accuracy`, accelerations `{doc['config']['accel']}`) at commit "
-           f"`{prov['git_commit'][:12]}` on {prov['cpu_model']}, {prov['threads']} threads; orders from n = {nmax // 2} "
-           f"to {nmax}. Full table: [results/accuracy/accuracy.md](results/accuracy/accuracy.md).")
+           f"`{prov['git_commit'][:12]}` on {prov['cpu_model']}, {prov['threads']} threads; each solver at its finest "
+           f"resolution, orders from the resolution before it; cylindrical: matched grid nr x nphi x nz, cold start. Full table: [results/accuracy/accuracy.md](results/accuracy/accuracy.md).")
 table = caption + "\n\n" + "\n".join(lines) + "\n"
 with open(dst + ".tmp", "w") as f:
     f.write("# Key accuracy table\n\n" + table)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 
 #include "diskgrav/error.hpp"
 
@@ -36,6 +37,13 @@ double order(double coarse, double fine) {
   return std::log2(coarse / fine);
 }
 
+// The cells the force statistics cover: inside the disk; infinite disks are cut at the grid edge, so
+// their forces are judged within half the extent of the origin, away from that cut.
+bool in_force_region(const AnalyticDisk& disk, double x, double y, double sigma) {
+  const double inner = 0.5 * disk.extent();
+  return sigma > 0 && (std::isfinite(disk.support_radius()) || x * x + y * y < inner * inner);
+}
+
 }  // namespace
 
 bool has_reference(const AnalyticDisk& disk, KernelKind kernel) {
@@ -58,8 +66,6 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
   ref.sigma_point.resize(cells);
   ref.sigma_average.resize(cells);
   const double step = 1e-3 * std::max(softening, std::min(g.hx, g.hy));
-  const bool compact = std::isfinite(disk.support_radius());
-  const double inner = 0.5 * disk.extent();
 #pragma omp parallel for schedule(dynamic, 8)
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -74,12 +80,49 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
         ref.g[c] = disk.accel(x, y);
       }
       ref.sigma_point[c] = disk.sigma(x, y);
-      // Infinite disks are cut at the grid edge; their forces are judged away from that cut.
-      ref.in_disk[c] = ref.sigma_point[c] > 0 && (compact || x * x + y * y < inner * inner);
+      ref.in_disk[c] = in_force_region(disk, x, y, ref.sigma_point[c]);
       const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
       ref.sigma_average[c] = disk.cell_average(xa, xa + g.hx, ya, ya + g.hy);
     }
   return ref;
+}
+
+Reference reference_on(const AnalyticDisk& disk, const CylindricalGrid& g) {
+  Reference ref;
+  const double cut_radius = std::isfinite(disk.support_radius()) ? std::numeric_limits<double>::infinity()
+                                                                  : disk.extent();
+  const std::size_t cells = g.cells();
+  ref.phi.resize(cells);
+  ref.g.resize(cells);
+  ref.in_disk.resize(cells);
+  ref.sigma_point.resize(cells);
+  ref.sigma_average.resize(cells);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int k = 0; k < g.nphi; ++k)
+    for (int i = 0; i < g.nr; ++i) {
+      const std::size_t c = static_cast<std::size_t>(k) * g.nr + i;
+      const double r = g.rc(i), p = g.phic(k), cp = std::cos(p), sp = std::sin(p);
+      const double x = r * cp, y = r * sp;
+      ref.phi[c] = disk.phi(x, y);
+      const Vec2 gxy = disk.accel(x, y);
+      ref.g[c] = {gxy.x * cp + gxy.y * sp, -gxy.x * sp + gxy.y * cp};
+      ref.sigma_point[c] = disk.sigma(x, y);
+      ref.in_disk[c] = in_force_region(disk, x, y, ref.sigma_point[c]);
+      // Infinite disks are cut at the extent, as the Cartesian grid cuts them at its square; the
+      // cylinder's outer half stays empty, as its multipole boundary requires.
+      const bool cut = (i + 1) * g.hr > cut_radius * (1 + 1e-12);
+      ref.sigma_average[c] = cut ? 0.0 : disk.sector_average(i * g.hr, (i + 1) * g.hr, k * g.hphi(), (k + 1) * g.hphi());
+      if (cut) ref.sigma_point[c] = 0.0;
+    }
+  return ref;
+}
+
+CylindricalGrid matched_cylinder(const AnalyticDisk& disk, int n) {
+  const double h = 2 * disk.extent() / n;
+  const double r_disk = std::min(disk.support_radius(), disk.extent());
+  const int nr = static_cast<int>(std::lround(2 * r_disk / h));
+  const int nphi = 1 << static_cast<int>(std::lround(std::log2(2 * std::numbers::pi * r_disk / h)));
+  return {nr, nphi, h};
 }
 
 ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
@@ -108,10 +151,33 @@ ErrorStats measure_errors(std::span<const double> phi, std::span<const double> g
   return e;
 }
 
+namespace {
+
+// Fills the order columns from the previous row of the same solver, disk and kernel/method.
+void set_orders(AccuracyRow& row, const std::vector<AccuracyRow>& rows) {
+  row.order_phi = row.order_g = std::numeric_limits<double>::quiet_NaN();
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it)
+    if (it->solver == row.solver && it->disk == row.disk && it->kernel == row.kernel && it->n < row.n) {
+      const double ratio = std::log2(static_cast<double>(row.n) / it->n);
+      row.order_phi = order(it->err.phi_l2, row.err.phi_l2) / ratio;
+      row.order_g = order(it->err.g_p90, row.err.g_p90) / ratio;
+      return;
+    }
+}
+
+double median_of_three(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace
+
 std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
                                       const std::function<void(const AccuracyRow&)>& progress) {
   std::vector<KernelSpec> kernels;
   for (const auto& k : cfg.kernels) kernels.push_back(parse_kernel(k, cfg.softening));
+  std::vector<SolveMethod> methods;
+  for (const auto& m : cfg.methods) methods.push_back(parse_solve_method(m));
   std::vector<std::unique_ptr<AnalyticDisk>> disks;
   for (const auto& d : cfg.disks) {
     disks.push_back(make_disk(d));
@@ -122,51 +188,76 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
     if (n < 8) throw InputError("resolution n = " + std::to_string(n) + " is below 8");
   std::vector<AccuracyRow> rows;
   std::map<int, double> pair_seconds;
+  auto finish = [&](AccuracyRow row, const AnalyticDisk& disk) {
+    row.mass_outside = disk.mass_outside_extent();
+    set_orders(row, rows);
+    rows.push_back(row);
+    if (progress) progress(rows.back());
+  };
   for (const auto& disk : disks) {
     for (int n : cfg.ns) {
-      const CartesianGrid grid = CartesianGrid::square(n, disk->extent());
-      const Reference plain = reference_on(*disk, grid);
-      for (const KernelSpec& kernel : kernels) {
-        if (!has_reference(*disk, kernel.kind)) continue;
-        const Reference softened = kernel.kind == KernelKind::softened
-                                       ? reference_on(*disk, grid, kernel.softening)
-                                       : Reference{};
-        const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
-        CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
-        // Solve three times (each consumes its loaded density) and keep the median time.
-        std::vector<double> times;
-        for (int rep = 0; rep < 3; ++rep) {
-          solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
-          times.push_back(solver.solve().seconds);
-        }
-        std::sort(times.begin(), times.end());
-        const double solve_s = times[1];
-        const double accel_s = solver.solve_accelerations().seconds;
-        AccuracyRow row;
-        row.disk = disk->name();
-        row.kernel = std::string(kernel_name(kernel.kind));
-        row.sampling = std::string(sampling_name(solver.sampling()));
-        row.accel = std::string(accel_method_name(cfg.accel));
-        row.n = n;
-        row.h = grid.hx;
-        row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
-        row.solve_seconds = solve_s;
-        row.accel_seconds = accel_s;
-        row.setup_seconds = solver.setup_seconds();
-        if (!pair_seconds.count(n))
-          pair_seconds[n] = time_fftw_pair(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
-        row.fftw_pair_seconds = pair_seconds[n];
-        row.mass_outside = disk->mass_outside_extent();
-        row.order_phi = row.order_g = std::numeric_limits<double>::quiet_NaN();
-        for (auto it = rows.rbegin(); it != rows.rend(); ++it)
-          if (it->disk == row.disk && it->kernel == row.kernel && it->n < n) {
-            const double ratio = std::log2(static_cast<double>(n) / it->n);
-            row.order_phi = order(it->err.phi_l2, row.err.phi_l2) / ratio;
-            row.order_g = order(it->err.g_p90, row.err.g_p90) / ratio;
-            break;
+      if (cfg.cartesian) {
+        const CartesianGrid grid = CartesianGrid::square(n, disk->extent());
+        const Reference plain = reference_on(*disk, grid);
+        if (!pair_seconds.count(n)) pair_seconds[n] = time_fftw_pair(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
+        for (const KernelSpec& kernel : kernels) {
+          if (!has_reference(*disk, kernel.kind)) continue;
+          const Reference softened =
+              kernel.kind == KernelKind::softened ? reference_on(*disk, grid, kernel.softening) : Reference{};
+          const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
+          CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
+          // Solve three times (each consumes its loaded density) and keep the median time.
+          std::vector<double> times;
+          for (int rep = 0; rep < 3; ++rep) {
+            solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
+            times.push_back(solver.solve().seconds);
           }
-        rows.push_back(row);
-        if (progress) progress(rows.back());
+          AccuracyRow row;
+          row.solver = "cartesian";
+          row.disk = disk->name();
+          row.kernel = std::string(kernel_name(kernel.kind));
+          row.sampling = std::string(sampling_name(solver.sampling()));
+          row.accel = std::string(accel_method_name(cfg.accel));
+          row.n = n;
+          row.grid = std::to_string(n) + "x" + std::to_string(n);
+          row.h = grid.hx;
+          row.solve_seconds = median_of_three(times);
+          row.accel_seconds = solver.solve_accelerations().seconds;
+          row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+          row.setup_seconds = solver.setup_seconds();
+          row.fftw_pair_seconds = pair_seconds[n];
+          finish(row, *disk);
+        }
+      }
+      if (cfg.cylindrical && n <= cfg.cylindrical_max_n) {
+        const CylindricalGrid grid = matched_cylinder(*disk, n);
+        const Reference ref = reference_on(*disk, grid);
+        for (SolveMethod method : methods) {
+          CylindricalOptions o;
+          o.threads = cfg.threads;
+          o.planner = cfg.planner;
+          o.control.method = method;
+          o.control.start = StartMode::cold;  // the cost of a solve without a previous step
+          o.control.tol = cfg.tol;
+          CylindricalSolver solver(grid, o);
+          solver.load_grid(ref.sigma_average);
+          const SolveReport& report = solver.solve();
+          AccuracyRow row;
+          row.solver = "cylindrical";
+          row.disk = disk->name();
+          row.kernel = std::string(solve_method_name(method));
+          row.sampling = std::string(sampling_name(solver.sampling()));
+          row.accel = "fd";
+          row.n = n;
+          row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);
+          row.iterations = report.iterations;
+          row.h = grid.hr;
+          row.solve_seconds = report.seconds;
+          row.accel_seconds = solver.solve_accelerations().seconds;
+          row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+          row.setup_seconds = solver.setup_seconds();
+          finish(row, *disk);
+        }
       }
     }
   }
@@ -175,16 +266,17 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
 
 std::string markdown_table(const std::vector<AccuracyRow>& rows) {
   std::string s =
-      "| disk | kernel | sampling | accel | n | h | Phi L2 | Phi max | g p50 | g p90 | g p99 | g max | "
-      "order Phi | order g90 | solve s | accel s | solve / FFTW pair |\n"
-      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| solver | disk | kernel / method | sampling | accel | n | grid | h | Phi L2 | Phi max | g p50 | g p90 | "
+      "g p99 | g max | order Phi | order g90 | iterations | solve s | accel s | solve / FFTW pair |\n"
+      "|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto ord = [](double o) { return std::isnan(o) ? std::string("") : fmt::format("{:.2f}", o); };
   for (const auto& r : rows)
-    s += fmt::format("| {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} | {} | {:.3f} | {:.3f} | {:.2f} |\n",
-                     r.disk, r.kernel, r.sampling, r.accel, r.n, r.h, r.err.phi_l2, r.err.phi_max,
-                     r.err.g_p50, r.err.g_p90, r.err.g_p99, r.err.g_max, ord(r.order_phi),
-                     ord(r.order_g), r.solve_seconds, r.accel_seconds,
-                     r.solve_seconds / r.fftw_pair_seconds);
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} "
+                     "| {} | {} | {} | {:.3f} | {:.3f} | {} |\n",
+                     r.solver, r.disk, r.kernel, r.sampling, r.accel, r.n, r.grid, r.h, r.err.phi_l2, r.err.phi_max,
+                     r.err.g_p50, r.err.g_p90, r.err.g_p99, r.err.g_max, ord(r.order_phi), ord(r.order_g),
+                     r.iterations, r.solve_seconds, r.accel_seconds,
+                     r.fftw_pair_seconds > 0 ? fmt::format("{:.2f}", r.solve_seconds / r.fftw_pair_seconds) : "");
   return s;
 }
 
@@ -192,7 +284,8 @@ nlohmann::json to_json(const std::vector<AccuracyRow>& rows) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : rows)
-    out.push_back({{"disk", r.disk}, {"kernel", r.kernel}, {"sampling", r.sampling}, {"accel", r.accel},
+    out.push_back({{"solver", r.solver}, {"grid", r.grid}, {"iterations", r.iterations},
+                   {"disk", r.disk}, {"kernel", r.kernel}, {"sampling", r.sampling}, {"accel", r.accel},
                    {"n", r.n}, {"h", r.h}, {"phi_l2", num(r.err.phi_l2)}, {"phi_max", num(r.err.phi_max)},
                    {"g_p50", num(r.err.g_p50)}, {"g_p90", num(r.err.g_p90)}, {"g_p99", num(r.err.g_p99)},
                    {"g_max", num(r.err.g_max)}, {"force_cells", r.err.force_cells},

@@ -9,6 +9,7 @@
 
 #include "diskgrav/analytic_disk.hpp"
 #include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
 
 namespace diskgrav {
 
@@ -32,12 +33,25 @@ struct Reference {
 // For the `softened` kernel the reference is the disk seen at height eps, Phi(x, y, eps) (disks with
 // phi3d only; g by a fourth-order difference of it); otherwise the in-plane Phi and g.
 Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& grid, double softening = 0);
+// On a cylindrical plane grid: g as (g_r, g_phi), densities as sector averages (point values too);
+// infinite disks are cut at r = extent (the Cartesian grid cuts them at its square).
+Reference reference_on(const AnalyticDisk& disk, const CylindricalGrid& grid);
+
+// "Matched" resolution (issue 3): the cylinder for a disk that the n x n Cartesian grid resolves has
+// hr = h = 2 extent / n, radius 2 r_disk (the paper's cylinder: twice the disk radius; r_disk the
+// support radius, or the extent for infinite disks), nphi the power of two nearest to
+// 2 pi r_disk / h, so the azimuthal spacing at the disk's rim lies within a factor sqrt(2) of h.
+CylindricalGrid matched_cylinder(const AnalyticDisk& disk, int n);
 bool has_reference(const AnalyticDisk& disk, KernelKind kernel);
 
 ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
                           std::span<const double> gy, const Reference& ref);
 
 struct AccuracyConfig {
+  bool cartesian = true, cylindrical = false;  // which solvers
+  int cylindrical_max_n = 256;                  // cylindrical rows only up to this matched n
+  std::vector<std::string> methods{"sor", "direct"};  // cylindrical methods (SOR: cold, to tol)
+  double tol = 1e-8;
   std::vector<std::string> disks;
   std::vector<std::string> kernels;
   std::vector<int> ns;
@@ -48,8 +62,11 @@ struct AccuracyConfig {
 };
 
 struct AccuracyRow {
-  std::string disk, kernel, sampling, accel;
-  int n = 0;
+  std::string solver;                     // "cartesian" or "cylindrical"
+  std::string disk, kernel, sampling, accel;  // kernel: the Cartesian kernel or the cylindrical method
+  int n = 0;                              // Cartesian n; cylindrical rows: the matched n
+  std::string grid;                       // "256x256" or "nr x nphi x nz"
+  long iterations = 0;                    // cylindrical SOR sweeps over all harmonics
   double h = 0;
   ErrorStats err;
   double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
