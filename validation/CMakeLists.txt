@@ -4,6 +4,7 @@ diskgrav_library(diskgrav_validation validation
   src/analytic_disk.cpp
   src/direct_sum.cpp
   src/accuracy.cpp
+  src/stability.cpp
 )
 target_link_libraries(diskgrav_validation PUBLIC diskgrav_solvers nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 
@@ -11,13 +12,14 @@ add_executable(diskgrav
   src/main.cpp
   src/potential_command.cpp
   src/accuracy_command.cpp
+  src/stability_command.cpp
 )
 target_link_libraries(diskgrav PRIVATE diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
 target_compile_options(diskgrav PRIVATE -Wall -Wextra)
 
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(validation_tests
-    SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp
+    SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp tests/test_stability.cpp
     LIBS diskgrav_validation diskgrav_solvers)
   # The command line end to end: bad inputs, atomic output, an independent direct sum.
   add_test(NAME cli_bad_input

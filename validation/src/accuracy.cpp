@@ -170,6 +170,36 @@ double median_of_three(std::vector<double> t) {
   return t[t.size() / 2];
 }
 
+// One cylindrical row: a cold solve of the matched grid to the tolerance, or the direct method.
+AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
+                            SolveMethod method, int order, const AccuracyConfig& cfg) {
+  CylindricalOptions o;
+  o.threads = cfg.threads;
+  o.planner = cfg.planner;
+  o.multipole_order = order;
+  o.control.method = method;
+  o.control.start = StartMode::cold;  // the cost of a solve without a previous step
+  o.control.tol = cfg.tol;
+  CylindricalSolver solver(grid, o);
+  solver.load_grid(ref.sigma_average);
+  const SolveReport& report = solver.solve();
+  AccuracyRow row;
+  row.solver = "cylindrical";
+  row.disk = disk.name();
+  row.kernel = fmt::format("{} o{}", solve_method_name(method), order);
+  row.sampling = std::string(sampling_name(solver.sampling()));
+  row.accel = "fd";
+  row.n = n;
+  row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);
+  row.iterations = report.iterations;
+  row.h = grid.hr;
+  row.solve_seconds = report.seconds;
+  row.accel_seconds = solver.solve_accelerations().seconds;
+  row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+  row.setup_seconds = solver.setup_seconds();
+  return row;
+}
+
 }  // namespace
 
 std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
@@ -232,32 +262,8 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
       if (cfg.cylindrical && n <= cfg.cylindrical_max_n) {
         const CylindricalGrid grid = matched_cylinder(*disk, n);
         const Reference ref = reference_on(*disk, grid);
-        for (SolveMethod method : methods) {
-          CylindricalOptions o;
-          o.threads = cfg.threads;
-          o.planner = cfg.planner;
-          o.control.method = method;
-          o.control.start = StartMode::cold;  // the cost of a solve without a previous step
-          o.control.tol = cfg.tol;
-          CylindricalSolver solver(grid, o);
-          solver.load_grid(ref.sigma_average);
-          const SolveReport& report = solver.solve();
-          AccuracyRow row;
-          row.solver = "cylindrical";
-          row.disk = disk->name();
-          row.kernel = std::string(solve_method_name(method));
-          row.sampling = std::string(sampling_name(solver.sampling()));
-          row.accel = "fd";
-          row.n = n;
-          row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);
-          row.iterations = report.iterations;
-          row.h = grid.hr;
-          row.solve_seconds = report.seconds;
-          row.accel_seconds = solver.solve_accelerations().seconds;
-          row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
-          row.setup_seconds = solver.setup_seconds();
-          finish(row, *disk);
-        }
+        for (SolveMethod method : methods)
+          for (int order : cfg.multipole_orders) finish(cylindrical_row(*disk, n, grid, ref, method, order, cfg), *disk);
       }
     }
   }

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   diskgrav::add_potential_command(app);
   diskgrav::add_accuracy_command(app);
+  diskgrav::add_stability_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

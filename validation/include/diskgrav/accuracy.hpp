@@ -51,6 +51,7 @@ struct AccuracyConfig {
   bool cartesian = true, cylindrical = false;  // which solvers
   int cylindrical_max_n = 256;                  // cylindrical rows only up to this matched n
   std::vector<std::string> methods{"sor", "direct"};  // cylindrical methods (SOR: cold, to tol)
+  std::vector<int> multipole_orders{2};               // cylindrical boundary orders (2: MacCullagh)
   double tol = 1e-8;
   std::vector<std::string> disks;
   std::vector<std::string> kernels;
@@ -63,7 +64,7 @@ struct AccuracyConfig {
 
 struct AccuracyRow {
   std::string solver;                     // "cartesian" or "cylindrical"
-  std::string disk, kernel, sampling, accel;  // kernel: the Cartesian kernel or the cylindrical method
+  std::string disk, kernel, sampling, accel;  // kernel: Cartesian kernel, or cylindrical "method oORDER"
   int n = 0;                              // Cartesian n; cylindrical rows: the matched n
   std::string grid;                       // "256x256" or "nr x nphi x nz"
   long iterations = 0;                    // cylindrical SOR sweeps over all harmonics

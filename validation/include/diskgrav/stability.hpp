@@ -56,7 +56,9 @@ struct OmegaConfig {
   // Refinement: steps of refine_step within refine_steps of the coarse optimum (0: none).
   double refine_step = 0.002;
   int refine_steps = 25;
-  double tol = 1e-10;    // the solver's tolerance mode (each harmonic's share of the global residual)
+  // Each count: sweeps until the harmonic's residual is tol times its cold-start residual (the same
+  // reduction for every m, however little of the sources it carries).
+  double tol = 1e-10;
   long max_iter = 6000;  // the cap: an omega that needs more sweeps counts as not converging
   // InputError for an omega outside (0, 2), a harmonic outside 0 .. nphi/2, non-positive tol or cap.
   void validate() const;
@@ -67,12 +69,13 @@ std::vector<double> default_omega_scan();
 struct OmegaPoint {
   double omega = 0;
   long iterations = 0;  // sweeps from a cold start to the tolerance, or max_iter when not reached
-  double residual = 0;  // the harmonic's share of the global relative residual at the end
+  double residual = 0;  // the harmonic's share of the global relative residual at the end (as the solver reports)
   bool converged = false;
 };
 
 struct OmegaSeries {
   int m = 0;
+  double initial_residual = 0;  // the harmonic's share of the global relative residual at a cold start
   double jacobi_radius = 0, default_omega = 0;  // rho_J and the solver's optimal_omega(m)
   long default_iterations = 0;
   // The scan's optimal plateau: every scanned omega in [best_omega, best_omega_end] needs best_iterations.

@@ -1,0 +1,190 @@
+// `diskgrav stability omega|warm-start|boundary`: runs one study of the cylindrical solver, prints its
+// summary and writes it as JSON with provenance into --out (docs/stability.md).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "diskgrav/atomic_output.hpp"
+#include "diskgrav/error.hpp"
+#include "diskgrav/provenance.hpp"
+#include "diskgrav/stability.hpp"
+
+namespace diskgrav {
+
+namespace {
+
+struct StabilityArgs {
+  std::string study, out = "results/stability", planner = "measure";
+  int nr = 64, nphi = 128, threads = 1;
+  double radius = 2;
+  // omega
+  std::string harmonics = "0,1,8,64", omegas, disk = "clumps";
+  double tol = 1e-10, refine_step = 0.002;
+  long cap = 6000;
+  // warm-start
+  std::string budgets = "1,5,15", cases;
+  long curve_sweeps = 600;
+  int multipole_order = 2;
+  // boundary
+  std::string ratios = "1.25,1.5,2,2.5,3", orders = "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16";
+  int cells_per_radius = 32;
+  double disk_radius = 1;
+};
+
+// A comma-separated list of numbers; a malformed item is a one-line InputError naming the option.
+template <class T>
+std::vector<T> parse_numbers(const std::string& option, const std::string& s) {
+  std::vector<T> out;
+  for (const auto& item : split_list(s, {})) {
+    std::size_t used = 0;
+    T v{};
+    try {
+      if constexpr (std::is_integral_v<T>) v = static_cast<T>(std::stol(item, &used));
+      else v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) throw InputError(fmt::format("{}: '{}' is not a number", option, item));
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(option + ": no values given");
+  return out;
+}
+
+StudyCylinder cylinder(const StabilityArgs& a) {
+  StudyCylinder c;
+  c.nr = a.nr;
+  c.nphi = a.nphi;
+  c.radius = a.radius;
+  c.threads = a.threads;
+  c.planner = parse_planner(a.planner);
+  c.validate();
+  return c;
+}
+
+std::string fmt_omega(double w) { return std::isfinite(w) ? fmt::format("{:.3f}", w) : std::string("-"); }
+
+nlohmann::json run_omega(const StabilityArgs& a) {
+  OmegaConfig cfg;
+  cfg.cylinder = cylinder(a);
+  cfg.disk = a.disk;
+  cfg.harmonics = parse_numbers<int>("--harmonics", a.harmonics);
+  if (!a.omegas.empty()) cfg.omegas = parse_numbers<double>("--omegas", a.omegas);
+  cfg.tol = a.tol;
+  cfg.max_iter = a.cap;
+  cfg.refine_step = a.refine_step;
+  cfg.validate();
+  (void)make_disk(cfg.disk);
+  fmt::print("| m | rho_J | default omega | sweeps | scanned optimum | sweeps | distance |\n|---|---|---|---|---|---|---|\n");
+  const OmegaStudy s = run_omega_study(cfg, [](const OmegaSeries& o) {
+    fmt::print("| {} | {:.6f} | {:.4f} | {} | {} - {} | {} | {:.4f} |\n", o.m, o.jacobi_radius, o.default_omega,
+               o.default_iterations, fmt_omega(o.best_omega), fmt_omega(o.best_omega_end), o.best_iterations,
+               o.distance);
+  });
+  fmt::print(stderr, "  omega study: {:.1f} s\n", s.seconds);
+  return to_json(s);
+}
+
+nlohmann::json run_warm_start(const StabilityArgs& a) {
+  WarmStartConfig cfg;
+  cfg.cylinder = cylinder(a);
+  cfg.multipole_order = a.multipole_order;
+  cfg.budgets = parse_numbers<long>("--budgets", a.budgets);
+  cfg.curve_sweeps = a.curve_sweeps;
+  if (!a.cases.empty()) cfg.cases = split_list(a.cases, warm_start_case_names());
+  cfg.validate();
+  fmt::print("| case | floor | stale | start | error after budgets | sweeps/harmonic to floor | tol to floor: "
+             "total (max) sweeps, s | Cartesian s |\n|---|---|---|---|---|---|---|---|\n");
+  const WarmStartStudy s = run_warm_start_study(cfg, [](const WarmCase& c) {
+    for (const StartResult* r : {&c.warm, &c.cold}) {
+      std::string budgets;
+      for (const BudgetPoint& b : r->budgets) budgets += fmt::format("{}: {:.2e} ", b.budget, b.error);
+      fmt::print("| {} | {:.2e} | {:.2e} | {} | {}| {} | {:.0e}: {} ({}), {:.4f} | {:.4f} |\n", c.name, c.floor,
+                 c.stale_error, r->start, budgets, r->budget_to_floor, r->to_floor.tol, r->to_floor.total_sweeps,
+                 r->to_floor.max_sweeps, r->to_floor.seconds, c.cartesian.seconds);
+    }
+  });
+  fmt::print(stderr, "  warm-start study: {:.1f} s (one sweep of every harmonic: {:.2e} s)\n", s.seconds,
+             s.sweep_seconds);
+  return to_json(s);
+}
+
+nlohmann::json run_boundary(const StabilityArgs& a) {
+  BoundaryConfig cfg;
+  cfg.disk = a.disk;
+  cfg.disk_radius = a.disk_radius;
+  cfg.cells_per_radius = a.cells_per_radius;
+  cfg.nphi = a.nphi;
+  cfg.ratios = parse_numbers<double>("--ratios", a.ratios);
+  cfg.orders = parse_numbers<int>("--orders", a.orders);
+  cfg.threads = a.threads;
+  cfg.planner = parse_planner(a.planner);
+  cfg.validate();
+  (void)make_disk(cfg.disk);
+  fmt::print("| R/R_disk | nr | floor (L2, r < R_disk) | order 2 | order 4 | order 8 | fitted factor/order | "
+             "R_mass/R |\n|---|---|---|---|---|---|---|---|\n");
+  const BoundaryStudy s = run_boundary_study(cfg, [](const BoundarySeries& b) {
+    auto at = [&](int order) {
+      for (const BoundaryRow& r : b.rows)
+        if (r.order == order) return fmt::format("{:.2e}", r.boundary.l2);
+      return std::string("-");
+    };
+    fmt::print("| {:.3g} | {} | {:.2e} | {} | {} | {} | {:.3f} | {:.3f} |\n", b.ratio, b.nr, b.floor.l2, at(2), at(4),
+               at(8), b.fit_factor, b.expected_factor);
+  });
+  fmt::print(stderr, "  boundary study: {:.1f} s\n", s.seconds);
+  return to_json(s);
+}
+
+void run_stability_command(const StabilityArgs& a) {
+  using Run = nlohmann::json (*)(const StabilityArgs&);
+  Run run = nullptr;
+  std::string file;
+  if (a.study == "omega") run = run_omega, file = "omega.json";
+  else if (a.study == "warm-start") run = run_warm_start, file = "warm_start.json";
+  else if (a.study == "boundary") run = run_boundary, file = "boundary.json";
+  else throw InputError("unknown study '" + a.study + "' (known: omega, warm-start, boundary)");
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) throw InputError("--out " + a.out + ": cannot create the folder: " + ec.message());
+  AtomicOutput out(std::filesystem::path(a.out) / file);  // the folder is checked before the run
+  nlohmann::json doc = run(a);
+  doc["provenance"] = to_json(collect_provenance(Fftw::resolve_threads(a.threads)));
+  write_text_atomically(out.final_path(), doc.dump(1) + "\n");
+  fmt::print(stderr, "  wrote {}\n", out.final_path().string());
+}
+
+}  // namespace
+
+void add_stability_command(CLI::App& app) {
+  auto a = std::make_shared<StabilityArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "stability", "Cylindrical solver studies: SOR omega scan, warm starts, multipole boundary (docs/stability.md)");
+  cmd->add_option("study", a->study, "omega, warm-start or boundary")->required();
+  cmd->add_option("--out", a->out, "output folder (created if missing)")->capture_default_str();
+  cmd->add_option("--nr", a->nr, "omega, warm-start: radial cells")->capture_default_str();
+  cmd->add_option("--nphi", a->nphi, "azimuthal cells (all studies)")->capture_default_str();
+  cmd->add_option("--radius", a->radius, "omega, warm-start: cylinder radius (disk rim at 1)")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--planner", a->planner, "FFTW planner")->capture_default_str();
+  cmd->add_option("--disk", a->disk, "omega, boundary: the analytic disk")->capture_default_str();
+  cmd->add_option("--harmonics", a->harmonics, "omega: comma-separated harmonics m")->capture_default_str();
+  cmd->add_option("--omegas", a->omegas, "omega: comma-separated coarse scan in (0, 2) (default 0.05 .. 1.998)");
+  cmd->add_option("--refine-step", a->refine_step, "omega: refinement step near the optimum (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--tol", a->tol, "omega: SOR tolerance")->capture_default_str();
+  cmd->add_option("--cap", a->cap, "omega: sweep cap (counts as not converging)")->capture_default_str();
+  cmd->add_option("--budgets", a->budgets, "warm-start: fixed budgets, sweeps per harmonic")->capture_default_str();
+  cmd->add_option("--curve-sweeps", a->curve_sweeps, "warm-start: longest error-vs-sweeps curve")->capture_default_str();
+  cmd->add_option("--multipole-order", a->multipole_order, "warm-start: boundary order")->capture_default_str();
+  cmd->add_option("--cases", a->cases, "warm-start: comma-separated cases, or all (default all)");
+  cmd->add_option("--ratios", a->ratios, "boundary: cylinder radius / disk radius")->capture_default_str();
+  cmd->add_option("--orders", a->orders, "boundary: multipole orders")->capture_default_str();
+  cmd->add_option("--cells-per-radius", a->cells_per_radius, "boundary: disk radius / hr")->capture_default_str();
+  cmd->add_option("--disk-radius", a->disk_radius, "boundary: the disk's radius")->capture_default_str();
+  cmd->callback([a] { run_stability_command(*a); });
+}
+
+}  // namespace diskgrav
