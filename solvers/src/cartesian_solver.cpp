@@ -85,19 +85,24 @@ std::string CartesianSolver::options() const {
 }
 
 // Rows: r2c (forward) and c2r (inverse) of the ny rows that carry charges or are wanted back, as one
-// many-transform with FFTW's threads. Columns: c2c of length 2ny on blocks of block_ adjacent columns,
-// single-threaded plans run by OpenMP threads block by block, each block small enough for the cache.
+// many-transform with FFTW's threads. Columns: blocks of block_ adjacent columns are copied into a
+// per-thread contiguous scratch (small enough for the cache), transformed there by single-threaded
+// c2c plans of length 2ny, multiplied, transformed back and copied out, OpenMP threads block by block.
 void CartesianSolver::plan_transforms() {
   const int nx = grid_.nx, ny = grid_.ny;
   const int n_row = 2 * nx, n_col = static_cast<int>(padded_rows_);
   const int ncols = nx + 1;  // complex columns of the half-complex spectrum
-  const unsigned flags = planner_flags(options_.planner);
-  // About 512 KiB of columns per block, an even number of them so every block start has the alignment
-  // of the planning array (new-array execution requires it).
-  block_ = std::clamp<std::size_t>((512 * 1024 / (16 * n_col)) & ~std::size_t(1), 2, 16);
+  // FFTW's buffered algorithms allocate their buffers at every execution; the solve must not.
+  const unsigned flags = planner_flags(options_.planner) | FFTW_NO_BUFFERING;
+  // About 512 KiB of columns per block.
+  block_ = std::clamp<std::size_t>(512 * 1024 / (16 * n_col), 1, 16);
   const int width = static_cast<int>(std::min<std::size_t>(block_, ncols));
   const int tail = static_cast<int>(ncols % block_);
   fftw_complex* w = work_.complex();
+  // One scratch block per thread; each slice starts a whole block after the last, so all share the
+  // alignment of the planning slice (new-array execution requires it).
+  scratch_ = FftwBuffer(2 * block_ * padded_rows_ * static_cast<std::size_t>(threads_));
+  fftw_complex* z = scratch_.complex();
   {
     Fftw::PlannerLock lock(threads_);
     rows_forward_ = FftwPlan(fftw_plan_many_dft_r2c(1, &n_row, ny, work_.data(), nullptr, 1, static_cast<int>(stride_),
@@ -108,7 +113,7 @@ void CartesianSolver::plan_transforms() {
   {
     Fftw::PlannerLock lock(1);
     auto columns = [&](int howmany, int sign) {
-      return FftwPlan(fftw_plan_many_dft(1, &n_col, howmany, w, nullptr, ncols, 1, w, nullptr, ncols, 1, sign, flags));
+      return FftwPlan(fftw_plan_many_dft(1, &n_col, howmany, z, nullptr, 1, n_col, z, nullptr, 1, n_col, sign, flags));
     };
     if (static_cast<std::size_t>(ncols) >= block_) {
       columns_forward_ = columns(width, FFTW_FORWARD);
@@ -238,23 +243,37 @@ void CartesianSolver::finish_load() {
 
 template <class Multiply>
 void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply multiply) const {
-  const std::size_t ncols = grid_.nx + 1, blocks = (ncols + block_ - 1) / block_;
-  const double* in = work_.data();
+  const std::size_t ncols = grid_.nx + 1, rows = padded_rows_, blocks = (ncols + block_ - 1) / block_;
+  // The charge spectrum is needed again by the force kernels: then it goes back into work_.
+  const bool keep_spectrum = transform_forward && options_.accel == AccelMethod::kernel;
+  double* w = work_.data();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t c0 = b * block_, width = std::min(block_, ncols - c0);
     const bool tail = width < block_;
-    const FftwPlan& forward = tail ? tail_forward_ : columns_forward_;
-    const FftwPlan& backward = tail ? tail_backward_ : columns_backward_;
-    fftw_complex* w = work_.complex() + c0;
-    fftw_complex* o = reinterpret_cast<fftw_complex*>(out) + c0;
-    if (transform_forward) forward.execute_dft(w, w);
-    for (std::size_t ky = 0; ky < padded_rows_; ++ky)
-      for (std::size_t kx = c0; kx < c0 + width; ++kx) {
-        const std::size_t k = 2 * (ky * ncols + kx);
-        multiply(ky, kx, in + k, out + k);
+    double* z = scratch_.data() + 2 * block_ * rows * static_cast<std::size_t>(omp_get_thread_num());
+    // Column c of the block is z[2 (c rows + ky)]: gather the block from the half-complex rows.
+    for (std::size_t ky = 0; ky < rows; ++ky)
+      for (std::size_t c = 0; c < width; ++c) {
+        z[2 * (c * rows + ky)] = w[2 * (ky * ncols + c0 + c)];
+        z[2 * (c * rows + ky) + 1] = w[2 * (ky * ncols + c0 + c) + 1];
       }
-    backward.execute_dft(o, o);
+    fftw_complex* zc = reinterpret_cast<fftw_complex*>(z);
+    if (transform_forward) (tail ? tail_forward_ : columns_forward_).execute_dft(zc, zc);
+    if (keep_spectrum)
+      for (std::size_t ky = 0; ky < rows; ++ky)
+        for (std::size_t c = 0; c < width; ++c) {
+          w[2 * (ky * ncols + c0 + c)] = z[2 * (c * rows + ky)];
+          w[2 * (ky * ncols + c0 + c) + 1] = z[2 * (c * rows + ky) + 1];
+        }
+    for (std::size_t c = 0; c < width; ++c)
+      for (std::size_t ky = 0; ky < rows; ++ky) multiply(ky, c0 + c, z + 2 * (c * rows + ky));
+    (tail ? tail_backward_ : columns_backward_).execute_dft(zc, zc);
+    for (std::size_t ky = 0; ky < rows; ++ky)
+      for (std::size_t c = 0; c < width; ++c) {
+        out[2 * (ky * ncols + c0 + c)] = z[2 * (c * rows + ky)];
+        out[2 * (ky * ncols + c0 + c) + 1] = z[2 * (c * rows + ky) + 1];
+      }
   }
 }
 
@@ -263,10 +282,10 @@ void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply 
 void CartesianSolver::potential_columns(double* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   const double* k = potential_spectrum_.data();
-  column_pass(true, out, [&](std::size_t ky, std::size_t kx, const double* a, double* b) {
+  column_pass(true, out, [&](std::size_t ky, std::size_t kx, double* z) {
     const double f = k[(ky <= ny ? ky : padded_rows_ - ky) * (nx + 1) + kx];
-    b[0] = a[0] * f;
-    b[1] = a[1] * f;
+    z[0] *= f;
+    z[1] *= f;
   });
 }
 
@@ -277,7 +296,7 @@ void CartesianSolver::force_columns(int component, double* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   const double* fx = force_spectrum_x_.data();
   const double* fy = force_spectrum_y_.data();
-  column_pass(false, out, [&](std::size_t ky, std::size_t kx, const double* a, double* b) {
+  column_pass(false, out, [&](std::size_t ky, std::size_t kx, double* z) {
     const std::size_t kyf = ky <= ny ? ky : padded_rows_ - ky;
     double c = 0;
     if (component == 0) {
@@ -286,9 +305,10 @@ void CartesianSolver::force_columns(int component, double* out) const {
       c = fy[(kyf - 1) * (nx + 1) + kx];
       if (ky > ny) c = -c;
     }
-    // (a_re + i a_im) * (i c)
-    b[0] = -a[1] * c;
-    b[1] = a[0] * c;
+    // (re + i im) * (i c)
+    const double re = z[0], im = z[1];
+    z[0] = -im * c;
+    z[1] = re * c;
   });
 }
 

@@ -9,6 +9,7 @@
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/direct_sum.hpp"
 #include "diskgrav/error.hpp"
+#include "lone_particle.hpp"
 
 namespace diskgrav {
 namespace {
@@ -142,19 +143,12 @@ class BothAccelMethods : public ::testing::TestWithParam<AccelMethod> {};
 TEST_P(BothAccelMethods, LoneParticleFeelsNoSelfForce) {
   const CartesianGrid g{32, 24, -1, -0.75, 1.0 / 16, 1.0 / 16};
   CartesianSolver solver(g, options_for(KernelKind::lattice, GetParam()));
-  const double x[] = {0.1234}, y[] = {-0.0567}, m[] = {1.0};
-  solver.deposit({x, y, m});
-  EXPECT_NEAR(solver.loaded_mass(), 1.0, 1e-14);
-  solver.solve();
-  solver.solve_accelerations();
-  const Vec2 at[] = {{x[0], y[0]}};
-  double phi[1];
-  Vec2 acc[1];
-  solver.interpolate(at, phi, acc);
+  const auto p = testing::lone_particle(solver, 0.1234, -0.0567);
+  EXPECT_NEAR(p.mass, 1.0, 1e-14);
   // Scale: the pull of that unit mass on a point one cell away.
   const double scale = 1.0 / (g.hx * g.hx);
-  EXPECT_LE(std::hypot(acc[0].x, acc[0].y) / scale, 1e-13);
-  EXPECT_LT(phi[0], 0);
+  EXPECT_LE(p.force / scale, 1e-13);
+  EXPECT_LT(p.phi, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Accel, BothAccelMethods,

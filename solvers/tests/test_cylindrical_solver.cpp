@@ -15,6 +15,7 @@
 #include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/multipole_boundary.hpp"
+#include "lone_particle.hpp"
 
 namespace diskgrav {
 namespace {
@@ -566,17 +567,10 @@ TEST(CylindricalSolver, LoneParticleSelfForceBounded) {
   for (const double u : {0.3, 0.5, 0.7, 1.3, 2.6, 4.35, 10.2, 12.5})
     for (const double f : {0.1, 0.5, 0.8}) {
       const double r = u * g.hr, angle = (7 + f) * g.hphi();
-      const double x[] = {r * std::cos(angle)}, y[] = {r * std::sin(angle)}, m[] = {1.0};
-      solver.deposit({x, y, m});
-      EXPECT_NEAR(solver.loaded_mass(), 1.0, 1e-14);
-      solver.solve();
-      solver.solve_accelerations();
-      const Vec2 at[] = {{x[0], y[0]}};
-      double phi[1];
-      Vec2 acc[1];
-      solver.interpolate(at, phi, acc);
-      EXPECT_LT(phi[0], 0);
-      const double force = std::hypot(acc[0].x, acc[0].y);
+      const auto p = testing::lone_particle(solver, r * std::cos(angle), r * std::sin(angle));
+      EXPECT_NEAR(p.mass, 1.0, 1e-14);
+      EXPECT_LT(p.phi, 0);
+      const double force = p.force;
       near_axis = std::max(near_axis, force * std::max(r, g.rc(0)) * g.hr * g.hphi());
       if (u >= 10) far_out = std::max(far_out, force * g.hr * g.hr);
     }

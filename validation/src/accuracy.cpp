@@ -57,14 +57,21 @@ bool has_reference(const AnalyticDisk& disk, KernelKind kernel) {
   }
 }
 
-Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double softening) {
+namespace {
+// A reference with room for `cells` cells.
+Reference sized(std::size_t cells) {
   Reference ref;
-  const std::size_t cells = g.cells();
   ref.phi.resize(cells);
   ref.g.resize(cells);
   ref.in_disk.resize(cells);
   ref.sigma_point.resize(cells);
   ref.sigma_average.resize(cells);
+  return ref;
+}
+}  // namespace
+
+Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double softening) {
+  Reference ref = sized(g.cells());
   const double step = 1e-3 * std::max(softening, std::min(g.hx, g.hy));
 #pragma omp parallel for schedule(dynamic, 8)
   for (int j = 0; j < g.ny; ++j)
@@ -88,15 +95,9 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
 }
 
 Reference reference_on(const AnalyticDisk& disk, const CylindricalGrid& g) {
-  Reference ref;
+  Reference ref = sized(g.cells());
   const double cut_radius = std::isfinite(disk.support_radius()) ? std::numeric_limits<double>::infinity()
                                                                   : disk.extent();
-  const std::size_t cells = g.cells();
-  ref.phi.resize(cells);
-  ref.g.resize(cells);
-  ref.in_disk.resize(cells);
-  ref.sigma_point.resize(cells);
-  ref.sigma_average.resize(cells);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int k = 0; k < g.nphi; ++k)
     for (int i = 0; i < g.nr; ++i) {
@@ -165,7 +166,7 @@ void set_orders(AccuracyRow& row, const std::vector<AccuracyRow>& rows) {
     }
 }
 
-double median_of_three(std::vector<double> t) {
+double median(std::vector<double> t) {
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
 }
@@ -236,9 +237,10 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
               kernel.kind == KernelKind::softened ? reference_on(*disk, grid, kernel.softening) : Reference{};
           const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
           CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
-          // Solve three times (each consumes its loaded density) and keep the median time.
+          // Repeat the solve (each consumes its loaded density) and keep the median time: seven times
+          // while a solve is quick (noise dominates there), three times beyond 0.1 s.
           std::vector<double> times;
-          for (int rep = 0; rep < 3; ++rep) {
+          while (times.size() < (times.empty() || times[0] < 0.1 ? 7u : 3u)) {
             solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
             times.push_back(solver.solve().seconds);
           }
@@ -251,7 +253,7 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
           row.n = n;
           row.grid = std::to_string(n) + "x" + std::to_string(n);
           row.h = grid.hx;
-          row.solve_seconds = median_of_three(times);
+          row.solve_seconds = median(times);
           row.accel_seconds = solver.solve_accelerations().seconds;
           row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
           row.setup_seconds = solver.setup_seconds();

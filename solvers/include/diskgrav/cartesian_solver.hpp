@@ -74,8 +74,9 @@ class CartesianSolver final : public GravitySolver {
   void finish_load();
   void plan_transforms();
   void compute_kernel_spectra();
-  // Over blocks of columns of the half-complex spectrum: forward column transforms of work_ (when
-  // asked), out = spectrum x kernel factor, inverse column transforms of out.
+  // Over blocks of columns of the half-complex spectrum of work_, in a per-thread scratch: forward
+  // column transforms (when asked), multiply(ky, kx, z) of each value z in place, inverse column
+  // transforms, the block written to out.
   template <class Multiply>
   void column_pass(bool transform_forward, double* out, Multiply multiply) const;
   void potential_columns(double* out) const;
@@ -97,6 +98,7 @@ class CartesianSolver final : public GravitySolver {
   FftwPlan columns_forward_, columns_backward_;  // c2c of a block of block_ columns, length 2ny
   FftwPlan tail_forward_, tail_backward_;        // the same for the last, narrower block
   std::size_t block_ = 0;
+  FftwBuffer scratch_;  // one contiguous block of columns per thread
   std::vector<double> phi_, gx_, gy_;
   double mass_ = 0;
   double setup_seconds_ = 0;

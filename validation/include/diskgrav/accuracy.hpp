@@ -71,7 +71,7 @@ struct AccuracyRow {
   double h = 0;
   ErrorStats err;
   double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
-  double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;  // solve: median of 3
+  double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;  // Cartesian solve: median of 7 (3 beyond 0.1 s)
   double fftw_pair_seconds = 0;  // bare r2c + c2r pair on the padded grid, same process
   double mass_outside = 0;       // fraction of the disk's mass the grid misses
 };

@@ -50,7 +50,7 @@ std::vector<double> exact_on_plane(const AnalyticDisk& disk, const CylindricalGr
 
 struct OmegaConfig {
   StudyCylinder cylinder;
-  std::string disk = "clumps";  // a fixed density with real content in every harmonic studied
+  std::string disk = "clumps";              // a fixed density with real content in every harmonic studied
   std::vector<int> harmonics{0, 1, 8, 64};  // 64 is the Nyquist harmonic of nphi = 128
   std::vector<double> omegas;               // the coarse scan; empty: default_omega_scan()
   // Refinement: steps of refine_step within refine_steps of the coarse optimum (0: none).
@@ -75,13 +75,13 @@ struct OmegaPoint {
 
 struct OmegaSeries {
   int m = 0;
-  double initial_residual = 0;  // the harmonic's share of the global relative residual at a cold start
+  double initial_residual = 0;                  // the harmonic's share of the global relative residual at a cold start
   double jacobi_radius = 0, default_omega = 0;  // rho_J and the solver's optimal_omega(m)
   long default_iterations = 0;
   // The scan's optimal plateau: every scanned omega in [best_omega, best_omega_end] needs best_iterations.
   double best_omega = 0, best_omega_end = 0;
   long best_iterations = 0;
-  double distance = 0;            // from the default to that plateau (0 inside it)
+  double distance = 0;             // from the default to that plateau (0 inside it)
   std::vector<OmegaPoint> points;  // coarse and refined, sorted by omega
 };
 
@@ -99,15 +99,15 @@ OmegaStudy run_omega_study(const OmegaConfig& config, const std::function<void(c
 
 struct WarmStartConfig {
   StudyCylinder cylinder;
-  int multipole_order = 2;             // the paper's MacCullagh boundary
+  int multipole_order = 2;              // the paper's MacCullagh boundary
   std::vector<long> budgets{1, 5, 15};  // fixed budgets (sweeps per harmonic), the paper's 1 .. 15 per step
-  long curve_sweeps = 600;             // the error-versus-sweeps curves stop here at the latest
+  long curve_sweeps = 600;              // the error-versus-sweeps curves stop here at the latest
   // The tolerance ladder searched for the cheapest solve that reaches the discretisation error:
   // 4 steps per decade from max_tol down to min_tol.
   double max_tol = 1e-1, min_tol = 1e-12;
   long max_iter = 50000;
-  int cartesian_repeats = 5;        // Cartesian solve time: the median of this many
-  std::vector<std::string> cases;   // empty: warm_start_case_names()
+  int cartesian_repeats = 5;       // Cartesian solve time: the median of this many
+  std::vector<std::string> cases;  // empty: warm_start_case_names()
   // InputError for a non-positive budget, curve, tolerance or repeat count, or an unknown case.
   void validate() const;
 };
@@ -127,7 +127,7 @@ struct ToleranceRun {
   long total_sweeps = 0, max_sweeps = 0, m0_sweeps = 0;  // over all harmonics; the largest; m = 0's
   double error = 0, residual = 0;
   double seconds = 0, harmonic_seconds = 0;  // the whole solve; its per-harmonic phase
-  bool reached = false;  // error <= the case's discretisation error
+  bool reached = false;                      // error <= the case's discretisation error
 };
 
 struct StartResult {
@@ -140,10 +140,10 @@ struct StartResult {
 };
 
 struct CartesianTiming {
-  int n = 0;              // n x n cells, h = hr, the square [-radius, radius]^2 covering the cylinder
+  int n = 0;  // n x n cells, h = hr, the square [-radius, radius]^2 covering the cylinder
   double h = 0;
   double seconds = 0, seconds_min = 0, seconds_max = 0;  // solve (potential only): median, min, max
-  double error_l2 = 0;    // unweighted relative L2 of Phi over the square (accuracy.hpp's measure_errors)
+  double error_l2 = 0;  // unweighted relative L2 of Phi over the square (accuracy.hpp's measure_errors)
   std::string kernel;
 };
 
@@ -190,6 +190,9 @@ struct BoundaryRow {
   PlaneError boundary;  // against the same grid with the direct-sum boundary (the infinite order), r < disk radius
   PlaneError error;     // against the exact potential, r < disk radius
   double error_l2_cylinder = 0;  // against the exact potential, area-weighted L2 over the whole cylinder
+  // The expansion's own truncation error where it is applied: max |multipole - direct sum| over the
+  // side and top faces / max |direct sum|.
+  double value_error = 0;
 };
 
 struct BoundarySeries {
@@ -201,9 +204,13 @@ struct BoundarySeries {
   // The direct-sum boundary values (cell masses at cell centres) against the exact potential on the
   // side face in the plane: how exact the "exact" boundary is.
   double boundary_value_error = 0;
-  // Least-squares slope of log10(boundary.l2) versus order over orders >= 2 above fit_floor; the
-  // per-order factor 10^slope, against the expectation mass_radius / radius and disk_radius / radius.
-  double fit_slope = 0, fit_factor = 0, expected_factor = 0, disk_factor = 0;
+  // Least-squares slope of log10(boundary.l2) versus order over orders >= 2 above fit_floor, and the
+  // per-order factor 10^slope; the same for the face values (value_error). A term of degree l is
+  // ~ (r_mass / R)^l on the faces, so the face values should fall by about disk_radius / radius per order
+  // (mass_radius counts the Gaussian tails down to 1e-15 of the mass, an upper bound). Inside the disk a
+  // face error of azimuthal order m decays further like (r / R)^m, so the interior error falls faster.
+  double fit_slope = 0, fit_factor = 0, value_fit_slope = 0, value_fit_factor = 0;
+  double expected_factor = 0, disk_factor = 0;  // mass_radius / radius, disk_radius / radius
   int fit_points = 0;
   std::vector<BoundaryRow> rows;
 };
