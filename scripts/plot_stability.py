@@ -39,50 +39,51 @@ def plot_omega(doc, path):
     series = doc["series"]
     cap = doc["config"]["max_iter"]
     tol = doc["config"]["tol"]
-    cols = 2
-    rows = math.ceil(len(series) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(12, 4.2 * rows), squeeze=False)
-    for ax, s in zip(axes.flat, series):
+    cols = len(series)
+    # Top row: the whole range (0, 2) per harmonic; bottom row: a zoom on the default and the optimum.
+    fig, axes = plt.subplots(2, cols, figsize=(4.4 * cols, 8.2), squeeze=False)
+    for n, s in enumerate(series):
         pts = s["points"]
         ok = [(p["omega"], p["iterations"]) for p in pts if p["converged"]]
         capped = [p["omega"] for p in pts if not p["converged"]]
-        ax.semilogy([w for w, _ in ok], [n for _, n in ok], ".-", color="C0", ms=3, lw=0.8,
-                    label="sweeps to tolerance (scan)")
-        if capped:
-            ax.semilogy(capped, [cap] * len(capped), "x", color="C3", ms=5, label=f"not converged in {cap} sweeps")
-        ax.axhline(cap, color="C3", lw=0.6, ls=":")
-        ax.axvline(s["default_omega"], color="C1", ls="--", lw=1.2,
-                   label=f"default omega {s['default_omega']:.4f} ({s['default_iterations']} sweeps)")
-        if s["best_omega"] is not None:
-            lo, hi = s["best_omega"], s["best_omega_end"]
-            ax.axvspan(lo - 0.002, hi + 0.002, color="C2", alpha=0.35,
-                       label=f"scan optimum {lo:.3f}-{hi:.3f} ({s['best_iterations']} sweeps)")
-        ax.set_xlim(0, 2)
-        ax.set_xlabel("SOR over-relaxation factor omega (dimensionless)")
-        ax.set_ylabel("sweeps (iterations) to tolerance")
-        ax.set_title(f"harmonic m = {s['m']}   (line-Jacobi radius rho_J = {s['jacobi_radius']:.6f})", fontsize=10)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7.5, loc="upper left")
-        # Zoom on the optimum, where the refined points lie.
-        ins = ax.inset_axes([0.50, 0.50, 0.30, 0.33])
         w0 = s["default_omega"]
-        near = [(w, n) for w, n in ok if abs(w - w0) <= 0.08]
-        if near:
-            ins.plot([w for w, _ in near], [n for _, n in near], ".-", color="C0", ms=2, lw=0.7)
-            ins.axvline(w0, color="C1", ls="--", lw=1)
-            if s["best_omega"] is not None:
-                ins.axvspan(s["best_omega"] - 0.001, s["best_omega_end"] + 0.001, color="C2", alpha=0.35)
-            ins.set_title("zoom: default +- 0.08", fontsize=7)
-            ins.tick_params(labelsize=6)
-            ins.grid(True, alpha=0.3)
-    for ax in list(axes.flat)[len(series):]:
-        ax.axis("off")
-    fig.suptitle("Block SOR of the cylindrical solver: sweeps from a cold start until each harmonic's residual "
-                 f"falls by {tol:g}\n{doc['disk']} disk, {grid_text(doc['grid'])}"
-                 + (" (m = nphi/2 is the Nyquist harmonic)" if any(s["m"] == doc["grid"]["nphi"] // 2 for s in series)
-                    else ""), fontsize=10)
+        best = s["best_omega"] is not None
+        lo = min(w0, s["best_omega"]) if best else w0
+        hi = max(w0, s["best_omega_end"]) if best else w0
+        for row, ax in enumerate(axes[:, n]):
+            zoom = row == 1
+            shown = [(w, k) for w, k in ok if not zoom or lo - 0.05 <= w <= hi + 0.05]
+            ax.plot([w for w, _ in shown], [k for _, k in shown], ".-", color="C0", ms=3 if zoom else 2.5, lw=0.8,
+                    label="sweeps to tolerance (scan)")
+            if capped and not zoom:
+                ax.plot(capped, [cap] * len(capped), "x", color="C3", ms=5, label=f"no convergence in {cap} sweeps (cap)")
+                ax.axhline(cap, color="C3", lw=0.6, ls=":")
+            ax.axvline(w0, color="C1", ls="--", lw=1.3, label="default omega (optimal_omega(m))")
+            ax.plot([w0], [s["default_iterations"]], "*", color="C1", ms=11, label="sweeps at the default")
+            if best:
+                ax.axvspan(s["best_omega"] - 0.001, s["best_omega_end"] + 0.001, color="C2", alpha=0.4,
+                           label="scan optimum (fewest sweeps)")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.set_xlabel("SOR over-relaxation factor omega (dimensionless)")
+            if zoom:
+                ax.set_xlim(lo - 0.05, hi + 0.05)
+                ax.set_title(f"zoom: default {w0:.4f} ({s['default_iterations']} sweeps), optimum "
+                             + (f"{s['best_omega']:.3f}-{s['best_omega_end']:.3f} ({s['best_iterations']})"
+                                if best else "none"), fontsize=8.5)
+            else:
+                ax.set_yscale("log")
+                ax.set_xlim(0, 2)
+                ax.set_title(f"harmonic m = {s['m']}  (line-Jacobi rho_J = {s['jacobi_radius']:.6f})", fontsize=10)
+            if n == 0:
+                ax.set_ylabel("sweeps (iterations) to tolerance")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8.5, bbox_to_anchor=(0.5, 0.02))
+    nyquist = any(s["m"] == doc["grid"]["nphi"] // 2 for s in series)
+    fig.suptitle("Block SOR of the cylindrical solver: sweeps from a cold start until the harmonic's residual falls "
+                 f"by {tol:g}\n{doc['disk']} disk, {grid_text(doc['grid'])}"
+                 + (f"; m = {doc['grid']['nphi'] // 2} is the Nyquist harmonic" if nyquist else ""), fontsize=10.5)
     footer(fig, doc)
-    fig.tight_layout(rect=(0, 0.02, 1, 1))
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     save(fig, path)
 
 

@@ -43,7 +43,9 @@ std::string_view accel_method_name(AccelMethod m) {
 std::size_t CartesianSolver::memory_bytes(const CartesianGrid& g, const CartesianOptions& o) {
   const std::size_t nx = g.nx, ny = g.ny;
   const std::size_t work = 2 * ny * 2 * (nx + 1);
-  std::size_t doubles = work + (ny + 1) * (nx + 1) + 3 * nx * ny;
+  // Plus the column scratch: at most 16 columns of 2ny complex values per thread.
+  const std::size_t scratch = 2 * 16 * 2 * ny * static_cast<std::size_t>(Fftw::resolve_threads(o.threads));
+  std::size_t doubles = work + (ny + 1) * (nx + 1) + 3 * nx * ny + scratch;
   if (o.accel == AccelMethod::kernel) doubles += work + (ny + 1) * (nx - 1) + (ny - 1) * (nx + 1);
   return doubles * sizeof(double);
 }

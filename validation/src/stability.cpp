@@ -30,7 +30,8 @@ void require_at_least(const char* what, long value, long least) {
 }
 
 void require_positive(const char* what, double value) {
-  if (!(std::isfinite(value) && value > 0)) throw InputError(fmt::format("{} = {} must be positive and finite", what, value));
+  if (!(std::isfinite(value) && value > 0))
+    throw InputError(fmt::format("{} = {} must be positive and finite", what, value));
 }
 
 std::vector<double> copy_of(std::span<const double> s) { return {s.begin(), s.end()}; }
@@ -45,8 +46,8 @@ struct Clump {
 // `clumps` (r <= 0.8), widths 0.03 - 0.06 (1 - 2 cells of hr = 1/32), amplitudes like its own clumps.
 constexpr Clump growing_clump{-0.55, -0.30, 0.05, 3.0};
 constexpr double growth = 1.10;
-constexpr Clump new_clumps[] = {{0.70, 0.10, 0.04, 3.0},  {-0.60, 0.05, 0.05, 2.5}, {0.00, 0.80, 0.03, 4.0},
-                                {-0.35, -0.65, 0.05, 2.0}, {0.25, 0.55, 0.04, 3.0}, {0.55, -0.40, 0.06, 2.0}};
+constexpr Clump new_clumps[] = {{0.70, 0.10, 0.04, 3.0},   {-0.60, 0.05, 0.05, 2.5}, {0.00, 0.80, 0.03, 4.0},
+                                {-0.35, -0.65, 0.05, 2.0}, {0.25, 0.55, 0.04, 3.0},  {0.55, -0.40, 0.06, 2.0}};
 
 // Distance from the point (x, y) to the annular sector ra <= r <= rb, pa <= phi <= pb (pb - pa <= pi):
 // inside the sector's angles the nearest point has the point's own angle; outside them it lies on one
@@ -103,7 +104,7 @@ class GaussianClump final : public AnalyticDisk {
   }
   double sector_average(double ra, double rb, double pa, double pb) const override {
     return distance_to_sector(c_.x, c_.y, ra, rb, pa, pb) > 10 * c_.s ? 0.0
-                                                                       : AnalyticDisk::sector_average(ra, rb, pa, pb);
+                                                                      : AnalyticDisk::sector_average(ra, rb, pa, pb);
   }
 
  private:
@@ -244,8 +245,10 @@ class DirectSumBoundary {
       std::vector<double> kern(nphi);
 #pragma omp for schedule(dynamic, 1)
       for (int n = 0; n < nz + nr; ++n) {
-        if (n < nz) row(g.radius(), d.zc(n), side_.data() + n, nz, kern);
-        else row(g.rc(n - nz), d.zmax(), top_.data() + (n - nz), nr, kern);
+        if (n < nz)
+          row(g.radius(), d.zc(n), side_.data() + n, nz, kern);
+        else
+          row(g.rc(n - nz), d.zmax(), top_.data() + (n - nz), nr, kern);
       }
     }
   }
@@ -262,6 +265,9 @@ class DirectSumBoundary {
     if (!on_grid) throw std::logic_error("direct-sum boundary asked for a point that is not a boundary node");
     return top ? top_[static_cast<std::size_t>(k) * g.nr + n] : side_[static_cast<std::size_t>(k) * d_.nz + n];
   }
+  // Layouts of fill_boundary: side[k*nz + j], top[k*nr + i].
+  std::span<const double> side() const { return side_; }
+  std::span<const double> top() const { return top_; }
 
  private:
   CylinderDomain d_;
@@ -277,6 +283,24 @@ double direct_sum_at(const CylindricalGrid& g, std::span<const double> sigma, do
       p -= sigma[static_cast<std::size_t>(k) * g.nr + i] * g.cell_area(i) / std::sqrt(dx * dx + dy * dy + z * z);
     }
   return p;
+}
+
+// Max |multipole - direct sum| / max |direct sum| over the side and top faces: the expansion's
+// truncation error where it is applied.
+double boundary_value_error(const CylinderDomain& d, std::span<const double> sigma, int order,
+                            const DirectSumBoundary& exact) {
+  MultipoleExpansion e(order);
+  e.compute(d.plane, sigma);
+  std::vector<double> side(exact.side().size()), top(exact.top().size());
+  e.evaluate_boundary(d, side, top);
+  double dmax = 0, vmax = 0;
+  for (auto [a, b] :
+       {std::pair{std::span<const double>(side), exact.side()}, {std::span<const double>(top), exact.top()}})
+    for (std::size_t n = 0; n < a.size(); ++n) {
+      dmax = std::max(dmax, std::abs(a[n] - b[n]));
+      vmax = std::max(vmax, std::abs(b[n]));
+    }
+  return dmax / vmax;
 }
 
 // Least-squares slope of y against x.
@@ -296,13 +320,15 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json domain_json(const CylinderDomain& d) {
-  return {{"nr", d.plane.nr},          {"nphi", d.plane.nphi}, {"nz", d.nz},
-          {"hr", d.plane.hr},          {"hz", d.hz},           {"radius", d.plane.radius()},
-          {"zmax", d.zmax()},          {"harmonics", d.plane.nphi / 2 + 1}};
+  return {{"nr", d.plane.nr}, {"nphi", d.plane.nphi},       {"nz", d.nz},       {"hr", d.plane.hr},
+          {"hz", d.hz},       {"radius", d.plane.radius()}, {"zmax", d.zmax()}, {"harmonics", d.plane.nphi / 2 + 1}};
 }
 
 nlohmann::json cylinder_json(const StudyCylinder& c) {
-  return {{"nr", c.nr}, {"nphi", c.nphi}, {"radius", c.radius}, {"threads", c.threads},
+  return {{"nr", c.nr},
+          {"nphi", c.nphi},
+          {"radius", c.radius},
+          {"threads", c.threads},
           {"planner", std::string(planner_name(c.planner))}};
 }
 
@@ -326,8 +352,7 @@ void StudyCylinder::validate() const {
   require_at_least("threads", threads, 0);
 }
 
-PlaneError plane_error(const CylindricalGrid& g, std::span<const double> a, std::span<const double> b,
-                       double r_limit) {
+PlaneError plane_error(const CylindricalGrid& g, std::span<const double> a, std::span<const double> b, double r_limit) {
   if (a.size() != g.cells() || b.size() != g.cells()) throw std::invalid_argument("plane_error: wrong field length");
   double e2 = 0, v2 = 0, emax = 0, vmax = 0;
   for (int k = 0; k < g.nphi; ++k)
@@ -369,7 +394,8 @@ void OmegaConfig::validate() const {
   for (int m : harmonics)
     if (m < 0 || m > cylinder.nphi / 2)
       throw InputError(fmt::format("harmonic m = {} is outside 0 .. nphi/2 = {}", m, cylinder.nphi / 2));
-  if (!(refine_step >= 0 && refine_step < 1)) throw InputError(fmt::format("refine step = {} must lie in [0, 1)", refine_step));
+  if (!(refine_step >= 0 && refine_step < 1))
+    throw InputError(fmt::format("refine step = {} must lie in [0, 1)", refine_step));
   require_at_least("refine steps", refine_steps, 0);
   require_positive("tol", tol);
   require_at_least("max_iter", max_iter, 1);
@@ -439,11 +465,15 @@ OmegaStudy run_omega_study(const OmegaConfig& cfg, const std::function<void(cons
     };
     for (double w : cfg.omegas.empty() ? default_omega_scan() : cfg.omegas) visit(w);
     plateau();
-    // Refine around the coarse plateau, which the scan's step can miss by up to a step.
-    if (cfg.refine_step > 0 && s.best_iterations <= cfg.max_iter) {
-      const double lo = s.best_omega - cfg.refine_steps * cfg.refine_step;
-      const double hi = s.best_omega_end + cfg.refine_steps * cfg.refine_step;
-      for (long n = 0; lo + n * cfg.refine_step <= hi + 1e-12; ++n) visit(lo + n * cfg.refine_step);
+    // Refine around the coarse plateau, which the scan's step can miss by up to a step, and around the
+    // default, so that the chart shows both on the fine scale.
+    if (cfg.refine_step > 0) {
+      const double margin = cfg.refine_steps * cfg.refine_step;
+      auto refine = [&](double lo, double hi) {
+        for (long n = 0; lo + n * cfg.refine_step <= hi + 1e-12; ++n) visit(lo + n * cfg.refine_step);
+      };
+      if (s.best_iterations <= cfg.max_iter) refine(s.best_omega - margin, s.best_omega_end + margin);
+      refine(s.default_omega - margin, s.default_omega + margin);
       plateau();
     }
     if (s.best_iterations > cfg.max_iter)
@@ -489,8 +519,12 @@ class WarmStartRun {
  public:
   WarmStartRun(const WarmStartConfig& cfg, const CylindricalGrid& g, std::vector<double> before,
                std::vector<double> after, std::vector<double> reference, double floor)
-      : cfg_(cfg), solver_(g, options(cfg)), before_(std::move(before)), after_(std::move(after)),
-        reference_(std::move(reference)), floor_(floor) {}
+      : cfg_(cfg),
+        solver_(g, options(cfg)),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        reference_(std::move(reference)),
+        floor_(floor) {}
 
   static CylindricalOptions options(const WarmStartConfig& cfg) {
     CylindricalOptions o = cfg.cylinder.options();
@@ -575,8 +609,30 @@ class WarmStartRun {
   double floor_;
 };
 
-// The Cartesian convolution on the matched grid: h = hr, the square [-R, R]^2 that covers the cylinder.
-// Its cost is one FFT pair whatever the density or the previous solve.
+// The exact answer on a Cartesian grid for a point-sampled kernel: accuracy.hpp's Reference without
+// the cell averages, which reference_on() would integrate adaptively for every cell (seconds per
+// case for a turned disk, whose rim has no closed-form rectangle average).
+Reference point_reference(const AnalyticDisk& disk, const CartesianGrid& g) {
+  Reference ref;
+  ref.phi.resize(g.cells());
+  ref.g.resize(g.cells());
+  ref.in_disk.resize(g.cells());
+  ref.sigma_point.resize(g.cells());
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
+      ref.phi[c] = disk.phi(g.xc(i), g.yc(j));
+      ref.g[c] = disk.accel(g.xc(i), g.yc(j));
+      ref.sigma_point[c] = disk.sigma(g.xc(i), g.yc(j));
+      ref.in_disk[c] = ref.sigma_point[c] > 0;
+    }
+  return ref;
+}
+
+// The Cartesian convolution on the matched grid: h = hr, the square [-R, R]^2 that covers the cylinder,
+// with the default (lattice, point-sampled) kernel. Its cost is one FFT pair whatever the density or
+// the previous solve.
 CartesianTiming time_cartesian(const AnalyticDisk& disk, const StudyCylinder& cyl, int repeats) {
   CartesianTiming t;
   t.n = 2 * cyl.nr;
@@ -584,11 +640,11 @@ CartesianTiming time_cartesian(const AnalyticDisk& disk, const StudyCylinder& cy
   t.h = grid.hx;
   CartesianSolver solver(grid, {KernelSpec{}, AccelMethod::finite_difference, cyl.threads, cyl.planner});
   t.kernel = std::string(kernel_name(solver.settings().kernel.kind));
-  const Reference ref = reference_on(disk, grid);
-  const auto& sigma = solver.sampling() == Sampling::point ? ref.sigma_point : ref.sigma_average;
+  if (solver.sampling() != Sampling::point) throw std::logic_error("time_cartesian needs a point-sampled kernel");
+  const Reference ref = point_reference(disk, grid);
   std::vector<double> times;
   for (int n = 0; n < repeats; ++n) {
-    solver.load_grid(sigma);
+    solver.load_grid(ref.sigma_point);
     times.push_back(solver.solve().seconds);
   }
   solver.solve_accelerations();
@@ -662,7 +718,8 @@ void BoundaryConfig::validate() const {
   require_positive("fit floor", fit_floor);
 }
 
-BoundaryStudy run_boundary_study(const BoundaryConfig& cfg, const std::function<void(const BoundarySeries&)>& progress) {
+BoundaryStudy run_boundary_study(const BoundaryConfig& cfg,
+                                 const std::function<void(const BoundarySeries&)>& progress) {
   cfg.validate();
   const auto t0 = Clock::now();
   const auto disk = make_disk(cfg.disk);
@@ -711,7 +768,7 @@ BoundaryStudy run_boundary_study(const BoundaryConfig& cfg, const std::function<
     s.mass_radius = moments.mass_radius();
 
     o.exact_boundary = nullptr;
-    std::vector<double> fit_x, fit_y;
+    std::vector<double> fit_x, fit_y, value_x, value_y;
     for (int order : cfg.orders) {
       o.multipole_order = order;
       CylindricalSolver solver(g, o);
@@ -722,16 +779,24 @@ BoundaryStudy run_boundary_study(const BoundaryConfig& cfg, const std::function<
       row.boundary = plane_error(g, solver.phi(), reference, cfg.disk_radius);
       row.error = plane_error(g, solver.phi(), exact, cfg.disk_radius);
       row.error_l2_cylinder = plane_error(g, solver.phi(), exact).l2;
-      // Order 1 adds nothing about the centre of mass (the dipole vanishes): the fit starts at 2.
+      row.value_error = boundary_value_error(domain, *sigma, order, *direct_sum);
+      // Order 1 adds nothing about the centre of mass (the dipole vanishes): the fits start at 2.
       if (order >= 2 && row.boundary.l2 > cfg.fit_floor) {
         fit_x.push_back(order);
         fit_y.push_back(std::log10(row.boundary.l2));
       }
+      if (order >= 2 && row.value_error > cfg.fit_floor) {
+        value_x.push_back(order);
+        value_y.push_back(std::log10(row.value_error));
+      }
       s.rows.push_back(row);
     }
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
     s.fit_points = static_cast<int>(fit_x.size());
-    s.fit_slope = fit_x.size() >= 2 ? slope(fit_x, fit_y) : std::numeric_limits<double>::quiet_NaN();
+    s.fit_slope = fit_x.size() >= 2 ? slope(fit_x, fit_y) : none;
     s.fit_factor = std::pow(10.0, s.fit_slope);
+    s.value_fit_slope = value_x.size() >= 2 ? slope(value_x, value_y) : none;
+    s.value_fit_factor = std::pow(10.0, s.value_fit_slope);
     s.expected_factor = s.mass_radius / s.radius;
     s.disk_factor = cfg.disk_radius / s.radius;
     if (progress) progress(s);
@@ -748,7 +813,9 @@ nlohmann::json to_json(const OmegaStudy& s) {
   for (const OmegaSeries& o : s.series) {
     nlohmann::json points = nlohmann::json::array();
     for (const OmegaPoint& p : o.points)
-      points.push_back({{"omega", p.omega}, {"iterations", p.iterations}, {"residual", number(p.residual)},
+      points.push_back({{"omega", p.omega},
+                        {"iterations", p.iterations},
+                        {"residual", number(p.residual)},
                         {"converged", p.converged}});
     series.push_back({{"m", o.m},
                       {"initial_residual", o.initial_residual},
@@ -767,10 +834,15 @@ nlohmann::json to_json(const OmegaStudy& s) {
           {"disk", c.disk},
           {"disk_description", s.disk_description},
           {"config",
-           {{"cylinder", cylinder_json(c.cylinder)}, {"harmonics", c.harmonics}, {"tol", c.tol},
-            {"max_iter", c.max_iter}, {"start", "cold"},
-            {"stop", "harmonic residual <= tol x its cold-start residual"}, {"refine_step", c.refine_step},
-            {"refine_steps", c.refine_steps}, {"omegas", c.omegas.empty() ? default_omega_scan() : c.omegas}}},
+           {{"cylinder", cylinder_json(c.cylinder)},
+            {"harmonics", c.harmonics},
+            {"tol", c.tol},
+            {"max_iter", c.max_iter},
+            {"start", "cold"},
+            {"stop", "harmonic residual <= tol x its cold-start residual"},
+            {"refine_step", c.refine_step},
+            {"refine_steps", c.refine_steps},
+            {"omegas", c.omegas.empty() ? default_omega_scan() : c.omegas}}},
           {"seconds", s.seconds},
           {"series", series}};
 }
@@ -778,16 +850,22 @@ nlohmann::json to_json(const OmegaStudy& s) {
 namespace {
 
 nlohmann::json to_json(const ToleranceRun& t) {
-  return {{"tol", t.tol},           {"total_sweeps", t.total_sweeps}, {"max_sweeps", t.max_sweeps},
-          {"m0_sweeps", t.m0_sweeps}, {"error", number(t.error)},     {"residual", number(t.residual)},
-          {"seconds", t.seconds},   {"harmonic_seconds", t.harmonic_seconds}, {"reached", t.reached}};
+  return {{"tol", t.tol},
+          {"total_sweeps", t.total_sweeps},
+          {"max_sweeps", t.max_sweeps},
+          {"m0_sweeps", t.m0_sweeps},
+          {"error", number(t.error)},
+          {"residual", number(t.residual)},
+          {"seconds", t.seconds},
+          {"harmonic_seconds", t.harmonic_seconds},
+          {"reached", t.reached}};
 }
 
 nlohmann::json to_json(const StartResult& r) {
   nlohmann::json budgets = nlohmann::json::array();
   for (const BudgetPoint& b : r.budgets)
-    budgets.push_back({{"budget", b.budget}, {"error", number(b.error)}, {"residual", number(b.residual)},
-                       {"seconds", b.seconds}});
+    budgets.push_back(
+        {{"budget", b.budget}, {"error", number(b.error)}, {"residual", number(b.residual)}, {"seconds", b.seconds}});
   nlohmann::json curve = nlohmann::json::array();
   for (double e : r.curve) curve.push_back(number(e));
   return {{"start", r.start},
@@ -812,16 +890,25 @@ nlohmann::json to_json(const WarmStartStudy& s) {
                      {"warm", to_json(c.warm)},
                      {"cold", to_json(c.cold)},
                      {"cartesian",
-                      {{"n", c.cartesian.n}, {"h", c.cartesian.h}, {"kernel", c.cartesian.kernel},
-                       {"seconds", c.cartesian.seconds}, {"seconds_min", c.cartesian.seconds_min},
-                       {"seconds_max", c.cartesian.seconds_max}, {"error_l2", number(c.cartesian.error_l2)}}}});
+                      {{"n", c.cartesian.n},
+                       {"h", c.cartesian.h},
+                       {"kernel", c.cartesian.kernel},
+                       {"seconds", c.cartesian.seconds},
+                       {"seconds_min", c.cartesian.seconds_min},
+                       {"seconds_max", c.cartesian.seconds_max},
+                       {"error_l2", number(c.cartesian.error_l2)}}}});
   const WarmStartConfig& c = s.config;
   return {{"study", "warm-start"},
           {"grid", domain_json(s.domain)},
           {"config",
-           {{"cylinder", cylinder_json(c.cylinder)}, {"multipole_order", c.multipole_order}, {"budgets", c.budgets},
-            {"curve_sweeps", c.curve_sweeps}, {"max_tol", c.max_tol}, {"min_tol", c.min_tol},
-            {"max_iter", c.max_iter}, {"cartesian_repeats", c.cartesian_repeats}}},
+           {{"cylinder", cylinder_json(c.cylinder)},
+            {"multipole_order", c.multipole_order},
+            {"budgets", c.budgets},
+            {"curve_sweeps", c.curve_sweeps},
+            {"max_tol", c.max_tol},
+            {"min_tol", c.min_tol},
+            {"max_iter", c.max_iter},
+            {"cartesian_repeats", c.cartesian_repeats}}},
           {"sweep_seconds", s.sweep_seconds},
           {"seconds", s.seconds},
           {"cases", cases}};
@@ -832,8 +919,11 @@ nlohmann::json to_json(const BoundaryStudy& s) {
   for (const BoundarySeries& b : s.series) {
     nlohmann::json rows = nlohmann::json::array();
     for (const BoundaryRow& r : b.rows)
-      rows.push_back({{"order", r.order}, {"boundary", to_json(r.boundary)}, {"error", to_json(r.error)},
-                      {"error_l2_cylinder", number(r.error_l2_cylinder)}});
+      rows.push_back({{"order", r.order},
+                      {"boundary", to_json(r.boundary)},
+                      {"error", to_json(r.error)},
+                      {"error_l2_cylinder", number(r.error_l2_cylinder)},
+                      {"value_error", number(r.value_error)}});
     series.push_back({{"ratio", b.ratio},
                       {"radius", b.radius},
                       {"nr", b.nr},
@@ -847,17 +937,27 @@ nlohmann::json to_json(const BoundaryStudy& s) {
                       {"expected_factor", b.expected_factor},
                       {"disk_factor", b.disk_factor},
                       {"fit_points", b.fit_points},
+                      {"value_fit_slope", number(b.value_fit_slope)},
+                      {"value_fit_factor", number(b.value_fit_factor)},
                       {"rows", rows}});
   }
   const BoundaryConfig& c = s.config;
   return {{"study", "boundary"},
-          {"grid", {{"hr", s.hr}, {"nphi", c.nphi}, {"hz", s.hr}, {"cells_per_radius", c.cells_per_radius},
-                    {"disk_radius", c.disk_radius}}},
+          {"grid",
+           {{"hr", s.hr},
+            {"nphi", c.nphi},
+            {"hz", s.hr},
+            {"cells_per_radius", c.cells_per_radius},
+            {"disk_radius", c.disk_radius}}},
           {"disk", c.disk},
           {"disk_description", s.disk_description},
           {"config",
-           {{"ratios", c.ratios}, {"orders", c.orders}, {"threads", c.threads},
-            {"planner", std::string(planner_name(c.planner))}, {"method", "direct"}, {"fit_floor", c.fit_floor}}},
+           {{"ratios", c.ratios},
+            {"orders", c.orders},
+            {"threads", c.threads},
+            {"planner", std::string(planner_name(c.planner))},
+            {"method", "direct"},
+            {"fit_floor", c.fit_floor}}},
           {"seconds", s.seconds},
           {"series", series}};
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "diskgrav/error.hpp"
 #include "diskgrav/stability.hpp"
@@ -27,10 +28,20 @@ TEST(StabilityOmega, DefaultLiesAtTheScannedOptimum) {
   const OmegaStudy s = run_omega_study(cfg);
   ASSERT_EQ(s.series.size(), 3u);
   for (const OmegaSeries& o : s.series) {
-    EXPECT_EQ(o.default_omega, o.default_omega);
-    EXPECT_LE(o.distance, 0.02) << "m = " << o.m << ": default " << o.default_omega << ", plateau ["
-                                << o.best_omega << ", " << o.best_omega_end << "]";
-    EXPECT_LE(o.default_iterations, o.best_iterations + 2) << "m = " << o.m;
+    const std::string at = "m = " + std::to_string(o.m) + ": default " + std::to_string(o.default_omega) + " (" +
+                           std::to_string(o.default_iterations) + " sweeps), plateau [" + std::to_string(o.best_omega) +
+                           ", " + std::to_string(o.best_omega_end) + "] (" + std::to_string(o.best_iterations) + ")";
+    if (o.m < 16) {
+      EXPECT_LE(o.distance, 0.02) << at;
+      EXPECT_LE(o.default_iterations, o.best_iterations + 2) << at;
+    } else {
+      // The Nyquist harmonic's solution stays near the clumps, where m^2/r^2 dominates: the modes a cold
+      // start excites are damped fastest near omega = 1, below the asymptotic (Young) optimum, which
+      // belongs to a mode at the cylinder's edge that this density hardly excites (docs/stability.md).
+      // The default still costs at most about twice the few sweeps of the optimum.
+      EXPECT_LE(o.default_iterations, 2 * o.best_iterations + 2) << at;
+      EXPECT_LT(o.best_omega_end, o.default_omega + 0.02) << at;
+    }
   }
   // m = 0 (the axis acts like a Neumann boundary) wants a far larger omega than high m.
   EXPECT_GT(s.series[0].default_omega - s.series[2].default_omega, 0.4);
@@ -88,13 +99,18 @@ TEST(StabilityBoundary, ErrorFallsGeometricallyWithOrderAndRadius) {
   ASSERT_EQ(s.series.size(), 2u);
   for (const BoundarySeries& b : s.series) {
     for (std::size_t n = 1; n < b.rows.size(); ++n)
-      EXPECT_LT(b.rows[n].boundary.l2, b.rows[n - 1].boundary.l2) << "ratio " << b.ratio << " order " << b.rows[n].order;
-    // Each order lowers the error by about the ratio of the mass radius to the cylinder's.
-    EXPECT_LT(b.fit_factor, 1.0);
-    EXPECT_NEAR(std::log(b.fit_factor), std::log(b.expected_factor), 0.5) << "ratio " << b.ratio;
-    // The direct-sum boundary leaves the interior discretisation error, below order 0's total.
-    EXPECT_LT(b.floor.l2, b.rows.front().error.l2);
+      EXPECT_LT(b.rows[n].boundary.l2, b.rows[n - 1].boundary.l2)
+          << "ratio " << b.ratio << " order " << b.rows[n].order;
+    // On the faces each order lowers the expansion's error by a little less than R_disk / R (the disk's
+    // smooth rim makes its high moments fall faster than a ring's), and inside the disk faster still.
+    EXPECT_LT(b.value_fit_factor, b.disk_factor) << "ratio " << b.ratio;
+    EXPECT_GT(b.value_fit_factor, 0.5 * b.disk_factor) << "ratio " << b.ratio;
+    EXPECT_LT(b.fit_factor, b.value_fit_factor) << "ratio " << b.ratio;
+    // With enough orders only the interior discretisation error is left: the direct-sum boundary's.
+    EXPECT_NEAR(b.rows.back().error.l2, b.floor.l2, 0.02 * b.floor.l2) << "ratio " << b.ratio;
   }
+  // That floor depends on hr, not on the cylinder's radius.
+  EXPECT_NEAR(s.series[0].floor.l2, s.series[1].floor.l2, 0.05 * s.series[0].floor.l2);
   // A wider cylinder: smaller boundary error at every order, and a faster fall per order.
   for (std::size_t n = 0; n < cfg.orders.size(); ++n)
     EXPECT_LT(s.series[1].rows[n].boundary.l2, s.series[0].rows[n].boundary.l2);

@@ -53,7 +53,8 @@ struct OmegaConfig {
   std::string disk = "clumps";              // a fixed density with real content in every harmonic studied
   std::vector<int> harmonics{0, 1, 8, 64};  // 64 is the Nyquist harmonic of nphi = 128
   std::vector<double> omegas;               // the coarse scan; empty: default_omega_scan()
-  // Refinement: steps of refine_step within refine_steps of the coarse optimum (0: none).
+  // Refinement: steps of refine_step within refine_steps of the coarse optimum and of the default
+  // (refine_step 0: none).
   double refine_step = 0.002;
   int refine_steps = 25;
   // Each count: sweeps until the harmonic's residual is tol times its cold-start residual (the same
