@@ -249,7 +249,8 @@ void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply 
   // The charge spectrum is needed again by the force kernels: then it goes back into work_.
   const bool keep_spectrum = transform_forward && options_.accel == AccelMethod::kernel;
   double* w = work_.data();
-#pragma omp parallel for num_threads(threads_) schedule(static)
+  // Dynamic: a thread slowed by another process on its core must not hold the others up.
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t c0 = b * block_, width = std::min(block_, ncols - c0);
     const bool tail = width < block_;
