@@ -9,11 +9,13 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 
 def footer(fig, doc):
@@ -29,6 +31,15 @@ def save(fig, path):
     fig.savefig(tmp, dpi=110)
     plt.close(fig)
     os.replace(tmp, path)
+
+
+def readable_log_ticks(ax):
+    # Plain numbers at 1-2-5 steps: a log axis spanning one or two decades otherwise shows one label.
+    lo, hi = ax.get_ylim()
+    ticks = [m * 10 ** e for e in range(-1, 7) for m in (1, 2, 5) if lo <= m * 10 ** e <= hi]
+    if len(ticks) >= 2:
+        ax.set_yticks(ticks, [f"{t:g}" for t in ticks])
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
 
 
 def grid_text(g):
@@ -68,11 +79,12 @@ def plot_omega(doc, path):
             if zoom:
                 ax.set_xlim(lo - 0.05, hi + 0.05)
                 ax.set_title(f"zoom: default {w0:.4f} ({s['default_iterations']} sweeps), optimum "
-                             + (f"{s['best_omega']:.3f}-{s['best_omega_end']:.3f} ({s['best_iterations']})"
+                             + (f"{s['best_omega']:.4f}-{s['best_omega_end']:.4f} ({s['best_iterations']})"
                                 if best else "none"), fontsize=8.5)
             else:
                 ax.set_yscale("log")
                 ax.set_xlim(0, 2)
+                readable_log_ticks(ax)
                 ax.set_title(f"harmonic m = {s['m']}  (line-Jacobi rho_J = {s['jacobi_radius']:.6f})", fontsize=10)
             if n == 0:
                 ax.set_ylabel("sweeps (iterations) to tolerance")
@@ -89,7 +101,7 @@ def plot_omega(doc, path):
 
 def plot_warm_start(doc, path):
     cases = doc["cases"]
-    fig = plt.figure(figsize=(15, 8.6))
+    fig = plt.figure(figsize=(15, 9.4))
     gs = fig.add_gridspec(2, 3)
     budgets = doc["config"]["budgets"]
     for n, c in enumerate(cases[:4]):
@@ -100,16 +112,22 @@ def plot_warm_start(doc, path):
             bx = [b["budget"] for b in r["budgets"]]
             ax.loglog(bx, [b["error"] for b in r["budgets"]], "o", color=color, ms=5)
             if r["budget_to_floor"] is not None:
-                ax.axvline(r["budget_to_floor"], color=color, lw=0.6, ls=":")
-        ax.axhline(c["floor"], color="k", lw=1, label=f"discretisation error {c['floor']:.2e}")
-        ax.axhline(c["stale_error"], color="C2", lw=1, ls="-.", label=f"no solve (old Phi) {c['stale_error']:.2e}")
+                ax.axvline(r["budget_to_floor"], color=color, lw=0.8, ls=":",
+                           label=f"fewest sweeps that reach the discretisation error ({r['start']})")
+        ax.axhline(c["floor"], color="k", lw=1, label="discretisation error (direct solve vs exact)")
+        ax.axhline(c["stale_error"], color="C2", lw=1, ls="-.", label="no solve: the old density's Phi")
         for b in budgets:
             ax.axvline(b, color="0.8", lw=0.5, zorder=0)
         ax.set_xlabel("sweeps per harmonic (fixed-budget mode); dots: budgets " + ", ".join(map(str, budgets)))
         ax.set_ylabel("rel. L2 error of in-plane Phi vs converged")
-        ax.set_title(f"{c['name']}: {c['description']}\n(density change {c['change']:.2e} rel. L2)", fontsize=8.5)
+        title = textwrap.fill(f"{c['name']}: {c['description']}", 75)
+        reach = ", ".join(f"{r['start']} {r['budget_to_floor'] if r['budget_to_floor'] is not None else '> curve'}"
+                          for r in (c["warm"], c["cold"]))
+        ax.set_title(f"{title}\ndensity change {c['change']:.2e}, floor {c['floor']:.2e}, no solve "
+                     f"{c['stale_error']:.2e}\nsweeps per harmonic to the floor: {reach}", fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7.5, loc="lower left")
+        if n == 0:
+            handles, labels = ax.get_legend_handles_labels()
     # Sweeps over all harmonics to reach the discretisation error (tolerance mode, each harmonic stopping
     # on its own share of the residual).
     names = [c["name"] for c in cases]
@@ -123,15 +141,15 @@ def plot_warm_start(doc, path):
     for i, c in enumerate(cases):
         for dx, r in ((-w / 2, c["warm"]), (w / 2, c["cold"])):
             t = r["to_floor"]
-            ax.annotate(f"max {t['max_sweeps']}\ntol {t['tol']:.0e}", (i + dx, t["total_sweeps"]), ha="center",
-                        va="bottom", fontsize=6)
+            ax.annotate(f"{t['total_sweeps']} (max {t['max_sweeps']})\ntol {t['tol']:.0e}", (i + dx, t["total_sweeps"]),
+                        ha="center", va="bottom", fontsize=6, rotation=90, xytext=(0, 2), textcoords="offset points")
     ax.set_xticks(list(x), names, fontsize=8)
     ax.set_ylabel("sweeps summed over all harmonics")
     ax.set_title("SOR sweeps to reach the discretisation error\n(tolerance mode; label: most sweeps of one harmonic)",
                  fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(True, axis="y", alpha=0.3)
-    ax.margins(y=0.2)
+    ax.margins(y=0.45)
     # Wall time of each way to the same accuracy, against the convolution's fixed cost.
     ax = fig.add_subplot(gs[1, 2])
     w = 0.2
@@ -144,16 +162,17 @@ def plot_warm_start(doc, path):
     ax.set_yscale("log")
     ax.set_xticks(list(x), names, fontsize=8)
     ax.set_ylabel("wall seconds per solve")
-    ax.set_title(f"Time to the discretisation error ({doc['provenance'].get('threads', '?')} thread; one sweep of "
-                 f"every harmonic {doc['sweep_seconds'] * 1e3:.2f} ms)", fontsize=9)
+    ax.set_title(f"Wall time to the discretisation error, {doc['provenance'].get('threads', '?')} thread\n"
+                 f"(SOR in tolerance mode; one sweep of all harmonics {doc['sweep_seconds'] * 1e3:.2f} ms)", fontsize=9)
     ax.legend(fontsize=7.5, loc="upper left", ncol=2)
     ax.grid(True, axis="y", which="both", alpha=0.3)
     ax.margins(y=0.3)
+    fig.legend(handles, labels, loc="lower left", ncol=3, fontsize=8, bbox_to_anchor=(0.02, 0.015))
     fig.suptitle("Warm starts of the cylindrical SOR after a density change (warm: from the converged solution of "
                  f"the old density; cold: from zero)\n{grid_text(doc['grid'])}, multipole order "
                  f"{doc['config']['multipole_order']}; reference: direct solve of the new density", fontsize=10)
     footer(fig, doc)
-    fig.tight_layout(rect=(0, 0.02, 1, 1))
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     save(fig, path)
 
 

@@ -191,7 +191,7 @@ Change make_change(const std::string& name, const AnalyticDisk& clumps, const An
   Change c;
   if (name == "rotate-cell" || name == "rotate-0.01") {
     const double turn = name == "rotate-cell" ? g.hphi() : 0.01;
-    c.description = fmt::format("clumps turned by {:.6g} rad ({:.3g} cells)", turn, turn / g.hphi());
+    c.description = fmt::format("clumps turned by {:.6g} rad = {:.3g} x hphi", turn, turn / g.hphi());
     c.before = std::make_unique<ChangedDisk>(name + ":before", clumps, 0.0, unit, none);
     c.after = std::make_unique<ChangedDisk>(name + ":after", clumps, turn, unit, none);
   } else if (name == "grow-clump") {
@@ -381,7 +381,7 @@ std::vector<double> exact_on_plane(const AnalyticDisk& disk, const CylindricalGr
 
 std::vector<double> default_omega_scan() {
   std::vector<double> w;
-  for (int n = 1; n <= 39; ++n) w.push_back(0.05 * n);
+  for (int n = 1; n <= 39; ++n) w.push_back(n / 20.0);
   for (double v : {1.96, 1.97, 1.98, 1.99, 1.995, 1.998}) w.push_back(v);
   return w;
 }
@@ -466,11 +466,12 @@ OmegaStudy run_omega_study(const OmegaConfig& cfg, const std::function<void(cons
     for (double w : cfg.omegas.empty() ? default_omega_scan() : cfg.omegas) visit(w);
     plateau();
     // Refine around the coarse plateau, which the scan's step can miss by up to a step, and around the
-    // default, so that the chart shows both on the fine scale.
+    // default, so that the chart shows both on the fine scale. The fine points are multiples of the
+    // step, independent of the default (which is never scanned itself).
     if (cfg.refine_step > 0) {
-      const double margin = cfg.refine_steps * cfg.refine_step;
+      const double step = cfg.refine_step, margin = cfg.refine_steps * step;
       auto refine = [&](double lo, double hi) {
-        for (long n = 0; lo + n * cfg.refine_step <= hi + 1e-12; ++n) visit(lo + n * cfg.refine_step);
+        for (long n = std::lround(std::ceil(lo / step)); n * step <= hi + 1e-12; ++n) visit(n * step);
       };
       if (s.best_iterations <= cfg.max_iter) refine(s.best_omega - margin, s.best_omega_end + margin);
       refine(s.default_omega - margin, s.default_omega + margin);

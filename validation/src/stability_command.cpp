@@ -67,7 +67,7 @@ StudyCylinder cylinder(const StabilityArgs& a) {
   return c;
 }
 
-std::string fmt_omega(double w) { return std::isfinite(w) ? fmt::format("{:.3f}", w) : std::string("-"); }
+std::string fmt_omega(double w) { return std::isfinite(w) ? fmt::format("{:.4f}", w) : std::string("-"); }
 
 using Runner = std::function<nlohmann::json()>;
 

@@ -83,7 +83,9 @@ TEST(StabilityWarmStart, WarmBeatsColdAfterSmallRotation) {
   const WarmCase& clumps = s.cases[1];
   EXPECT_GT(clumps.change, 10 * turn.change);
   EXPECT_GT(clumps.warm.budgets[0].error, 3 * turn.warm.budgets[0].error);
-  // The Cartesian convolution costs the same whatever changed (within timing noise).
+  // The matched Cartesian grid (h = hr, the square covering the cylinder) was timed and solves the
+  // same density to the accuracy of its kernel (times themselves are not asserted: machine noise).
+  EXPECT_EQ(turn.cartesian.n, 2 * cfg.cylinder.nr);
   EXPECT_GT(turn.cartesian.seconds, 0);
   EXPECT_LT(turn.cartesian.error_l2, 1e-2);
 }

@@ -43,7 +43,8 @@ struct PlaneError {
 // are thin wedges and would otherwise count as much as the wide outer ones.
 PlaneError plane_error(const CylindricalGrid& g, std::span<const double> a, std::span<const double> b,
                        double r_limit = std::numeric_limits<double>::infinity());
-// The disk's exact in-plane potential at the cell centres.
+// The disk's exact in-plane potential at the cell centres: only the part of accuracy.hpp's
+// reference_on(disk, CylindricalGrid) the studies need, without its sector averages (seconds per grid).
 std::vector<double> exact_on_plane(const AnalyticDisk& disk, const CylindricalGrid& g);
 
 // ---- omega: sweeps to tolerance versus the over-relaxation factor, per harmonic ----
