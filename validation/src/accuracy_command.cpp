@@ -25,25 +25,6 @@ struct AccuracyArgs {
   int threads = 0;
 };
 
-// Comma-separated integers of at least `minimum`, e.g. grid sizes.
-std::vector<int> parse_sizes(const std::string& s, int minimum = 8, const char* option = "--n") {
-  std::vector<int> out;
-  for (const auto& item : split_list(s, {})) {
-    std::size_t used = 0;
-    int n = 0;
-    try {
-      n = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || n < minimum)
-      throw InputError(fmt::format("{}: '{}' is not an integer of at least {}", option, item, minimum));
-    out.push_back(n);
-  }
-  if (out.empty()) throw InputError(fmt::format("{}: no values given", option));
-  return out;
-}
-
 void run_accuracy_command(const AccuracyArgs& args) {
   if (args.solver != "cartesian" && args.solver != "cylindrical" && args.solver != "both")
     throw InputError("--solver '" + args.solver + "': expected cartesian, cylindrical or both");
@@ -52,13 +33,13 @@ void run_accuracy_command(const AccuracyArgs& args) {
   cfg.cylindrical = args.solver != "cartesian";
   cfg.cylindrical_max_n = args.cylindrical_max_n;
   cfg.methods = split_list(args.methods, {"sor", "direct"});
-  cfg.multipole_orders = parse_sizes(args.multipole_orders, 0, "--multipole-order");
+  cfg.multipole_orders = parse_numbers<int>("--multipole-order", args.multipole_orders, 0);
   for (const auto& m : cfg.methods) (void)parse_solve_method(m);
   if (!(args.tol > 0)) throw InputError("--tol must be positive");
   cfg.tol = args.tol;
   cfg.disks = split_list(args.disks, disk_names());
   cfg.kernels = split_list(args.kernels, kernel_names());
-  cfg.ns = parse_sizes(args.ns);
+  cfg.ns = parse_numbers<int>("--n", args.ns, 8);
   cfg.accel = parse_accel(args.accel);
   cfg.planner = parse_planner(args.planner);
   cfg.softening = args.softening;

@@ -1,6 +1,14 @@
 // The subcommands of the `diskgrav` program; each registers itself on the CLI11 app and runs when chosen.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <string>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 
@@ -10,5 +18,29 @@ void add_stability_command(CLI::App& app);
 
 // Comma-separated list of names, e.g. "paper,lattice"; "all" expands to `all`.
 std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all);
+
+// A comma-separated list of numbers, each at least `minimum`; a malformed or too small item is a
+// one-line InputError naming the option.
+template <class T>
+std::vector<T> parse_numbers(const std::string& option, const std::string& s, T minimum = std::numeric_limits<T>::lowest()) {
+  std::vector<T> out;
+  for (const auto& item : split_list(s, {})) {
+    std::size_t used = 0;
+    T v{};
+    try {
+      if constexpr (std::is_integral_v<T>)
+        v = static_cast<T>(std::stol(item, &used));
+      else
+        v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) throw InputError(fmt::format("{}: '{}' is not a number", option, item));
+    if (v < minimum) throw InputError(fmt::format("{}: {} is below the minimum {}", option, item, minimum));
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(option + ": no values given");
+  return out;
+}
 
 }  // namespace diskgrav

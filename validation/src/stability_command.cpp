@@ -34,27 +34,6 @@ struct StabilityArgs {
   double disk_radius = 1;
 };
 
-// A comma-separated list of numbers; a malformed item is a one-line InputError naming the option.
-template <class T>
-std::vector<T> parse_numbers(const std::string& option, const std::string& s) {
-  std::vector<T> out;
-  for (const auto& item : split_list(s, {})) {
-    std::size_t used = 0;
-    T v{};
-    try {
-      if constexpr (std::is_integral_v<T>)
-        v = static_cast<T>(std::stol(item, &used));
-      else
-        v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size()) throw InputError(fmt::format("{}: '{}' is not a number", option, item));
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError(option + ": no values given");
-  return out;
-}
 
 StudyCylinder cylinder(const StabilityArgs& a) {
   StudyCylinder c;
