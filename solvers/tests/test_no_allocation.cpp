@@ -20,6 +20,15 @@ std::atomic<long> allocations{0};
 void count() {
   if (armed.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
 }
+// The heap allocations made while f runs.
+template <class F>
+long allocations_during(F&& f) {
+  allocations = 0;
+  armed = true;
+  f();
+  armed = false;
+  return allocations.load();
+}
 }  // namespace
 
 extern "C" {
@@ -70,31 +79,30 @@ TEST_P(Solves, SecondAndLaterSolvesAllocateNothing) {
   solver.solve();
   solver.solve_accelerations();
 
-  // Armed: counts allocations from now on.
-  allocations = 0;
-  armed = true;
-  for (int rep = 0; rep < 3; ++rep) {
-    solver.load_grid(sigma);
-    solver.solve();
-    solver.solve_accelerations();
-    solver.deposit({x, y, m});
-    solver.solve();
-    solver.solve_accelerations();
-  }
-  armed = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(allocations_during([&] {
+              for (int rep = 0; rep < 3; ++rep) {
+                solver.load_grid(sigma);
+                solver.solve();
+                solver.solve_accelerations();
+                solver.deposit({x, y, m});
+                solver.solve();
+                solver.solve_accelerations();
+              }
+            }),
+            0);
 }
 
 // The counter itself works, also for allocations made inside FFTW (so the test above can fail).
 TEST(Solves, CounterSeesAnAllocation) {
-  allocations = 0;
-  armed = true;
-  void* volatile p = std::malloc(100);
-  void* volatile q = fftw_malloc(100);
-  armed = false;
+  void* volatile p = nullptr;
+  void* volatile q = nullptr;
+  EXPECT_EQ(allocations_during([&] {
+              p = std::malloc(100);
+              q = fftw_malloc(100);
+            }),
+            2);
   std::free(p);
   fftw_free(q);
-  EXPECT_EQ(allocations.load(), 2);
 }
 
 // The cylindrical solver in the modes SPH runs use: tolerance (warm), fixed budget, and a deposit.
@@ -119,20 +127,19 @@ TEST(Solves, CylindricalSorSolvesAllocateNothing) {
   SolveControl budget = o.control;
   budget.budget = 5;
 
-  allocations = 0;
-  armed = true;
-  for (int rep = 0; rep < 2; ++rep) {
-    solver.load_grid(sigma);
-    solver.solve();
-    solver.solve_accelerations();
-    solver.deposit({x, y, m});
-    solver.set_control(budget);
-    solver.solve();
-    solver.solve_accelerations();
-    solver.set_control(o.control);
-  }
-  armed = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(allocations_during([&] {
+              for (int rep = 0; rep < 2; ++rep) {
+                solver.load_grid(sigma);
+                solver.solve();
+                solver.solve_accelerations();
+                solver.deposit({x, y, m});
+                solver.set_control(budget);
+                solver.solve();
+                solver.solve_accelerations();
+                solver.set_control(o.control);
+              }
+            }),
+            0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Accel, Solves, ::testing::Values(AccelMethod::finite_difference, AccelMethod::kernel),

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <string>
+#include <algorithm>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -17,7 +18,17 @@ void add_accuracy_command(CLI::App& app);
 void add_stability_command(CLI::App& app);
 
 // Comma-separated list of names, e.g. "paper,lattice"; "all" expands to `all`.
-std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all);
+inline std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all) {
+  if (s == "all") return all;
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t end = std::min(s.find(',', start), s.size());
+    if (end > start) out.push_back(s.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
 
 // A comma-separated list of numbers, each at least `minimum`; a malformed or too small item is a
 // one-line InputError naming the option.

@@ -289,16 +289,4 @@ void add_potential_command(CLI::App& app) {
   cmd->callback([args] { run_potential(*args); });
 }
 
-std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all) {
-  if (s == "all") return all;
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t end = std::min(s.find(',', start), s.size());
-    if (end > start) out.push_back(s.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
 }  // namespace diskgrav

@@ -79,7 +79,7 @@ class Fftw {
   static std::string version();
 };
 
-// Seconds of one bare out-of-place-free r2c + c2r pair on an ny x nx real grid (in place), the
+// Seconds of one bare in-place r2c + c2r pair on an ny x nx real grid, the
 // reference every Cartesian solve is compared with: median of `repeats` after one warm-up.
 double time_fftw_pair(int nx, int ny, Planner planner, int threads, int repeats = 5);
 
