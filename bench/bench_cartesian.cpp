@@ -28,7 +28,7 @@ void BM_FftwPair(benchmark::State& state) {
     r2c = FftwPlan(fftw_plan_dft_r2c_2d(N, N, buf.data(), buf.complex(), flags));
     c2r = FftwPlan(fftw_plan_dft_c2r_2d(N, N, buf.complex(), buf.data(), flags));
   }
-  Fftw::save_wisdom();
+  Fftw::save_wisdom(bench_planner());
   for (auto _ : state) {
     r2c.execute();
     c2r.execute();

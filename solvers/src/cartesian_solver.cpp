@@ -68,7 +68,7 @@ CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptio
   const bool kernel_accel = options_.accel == AccelMethod::kernel;
   if (kernel_accel) product_ = FftwBuffer(padded_rows_ * stride_);
   plan_transforms();
-  if (options_.planner != Planner::estimate) Fftw::save_wisdom();
+  Fftw::save_wisdom(options_.planner);
   compute_kernel_spectra();
   phi_.assign(grid_.cells(), 0.0);
   gx_.assign(grid_.cells(), 0.0);

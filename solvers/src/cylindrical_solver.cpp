@@ -274,7 +274,7 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
   for (const Scratch& s : scratch_) planned = planned && static_cast<bool>(s.column_fft);
   if (!planned)
     throw InputError("FFTW could not plan the cylindrical transforms (planner 'wisdom-only' without wisdom?)");
-  if (options_.planner != Planner::estimate) Fftw::save_wisdom();
+  Fftw::save_wisdom(options_.planner);
   // Planning may have written into the arrays.
   for (FftwBuffer* b : {&sigma_, &sigma_hat_, &side_, &side_hat_, &top_, &top_hat_, &plane_hat_, &phi_, &level_})
     std::fill_n(b->data(), b->size(), 0.0);

@@ -98,7 +98,8 @@ void Fftw::load_wisdom() {
   (void)loaded;
 }
 
-void Fftw::save_wisdom() {
+void Fftw::save_wisdom(Planner planner) {
+  if (planner == Planner::estimate) return;
   std::lock_guard lock(planner_mutex());
   if (!wisdom_changed()) return;
   const auto path = wisdom_path();

@@ -74,8 +74,9 @@ class Fftw {
   static std::filesystem::path wisdom_path();
   // Loads wisdom once per process (missing file: nothing happens). Called before planning.
   static void load_wisdom();
-  // Saves the accumulated wisdom atomically if planning added to it.
-  static void save_wisdom();
+  // Saves the accumulated wisdom atomically if planning with `planner` added to it (FFTW_ESTIMATE
+  // plans measure nothing and are not worth a file).
+  static void save_wisdom(Planner planner);
   static std::string version();
 };
 
