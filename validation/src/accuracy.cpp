@@ -171,6 +171,40 @@ double median(std::vector<double> t) {
   return t[t.size() / 2];
 }
 
+// The part of a row every solver fills the same way, after its potential solve: names, resolution,
+// the accelerations (timed) and the errors against the reference.
+AccuracyRow measured_row(GravitySolver& solver, double setup_seconds, const AnalyticDisk& disk,
+                         const Reference& ref, int n, double h) {
+  AccuracyRow row;
+  row.solver = std::string(solver.name());
+  row.disk = disk.name();
+  row.sampling = std::string(sampling_name(solver.sampling()));
+  row.n = n;
+  row.h = h;
+  row.accel_seconds = solver.solve_accelerations().seconds;
+  row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+  row.setup_seconds = setup_seconds;
+  return row;
+}
+
+// One Cartesian row: the median solve time of repeated solves (each consumes its loaded density):
+// seven while a solve is quick (noise dominates there), three beyond 0.1 s.
+AccuracyRow cartesian_row(const AnalyticDisk& disk, int n, const CartesianGrid& grid, const Reference& plain,
+                          const Reference& ref, const KernelSpec& kernel, const AccuracyConfig& cfg) {
+  CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
+  std::vector<double> times;
+  while (times.size() < (times.empty() || times[0] < 0.1 ? 7u : 3u)) {
+    solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
+    times.push_back(solver.solve().seconds);
+  }
+  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hx);
+  row.kernel = std::string(kernel_name(kernel.kind));
+  row.accel = std::string(accel_method_name(cfg.accel));
+  row.grid = std::to_string(n) + "x" + std::to_string(n);
+  row.solve_seconds = median(times);
+  return row;
+}
+
 // One cylindrical row: a cold solve of the matched grid to the tolerance, or the direct method.
 AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
                             SolveMethod method, int order, const AccuracyConfig& cfg) {
@@ -183,21 +217,13 @@ AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGr
   o.control.tol = cfg.tol;
   CylindricalSolver solver(grid, o);
   solver.load_grid(ref.sigma_average);
-  const SolveReport& report = solver.solve();
-  AccuracyRow row;
-  row.solver = "cylindrical";
-  row.disk = disk.name();
+  const SolveReport report = solver.solve();
+  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hr);
   row.kernel = fmt::format("{} o{}", solve_method_name(method), order);
-  row.sampling = std::string(sampling_name(solver.sampling()));
   row.accel = "fd";
-  row.n = n;
   row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);
   row.iterations = report.iterations;
-  row.h = grid.hr;
   row.solve_seconds = report.seconds;
-  row.accel_seconds = solver.solve_accelerations().seconds;
-  row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
-  row.setup_seconds = solver.setup_seconds();
   return row;
 }
 
@@ -236,27 +262,7 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
           const Reference softened =
               kernel.kind == KernelKind::softened ? reference_on(*disk, grid, kernel.softening) : Reference{};
           const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
-          CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
-          // Repeat the solve (each consumes its loaded density) and keep the median time: seven times
-          // while a solve is quick (noise dominates there), three times beyond 0.1 s.
-          std::vector<double> times;
-          while (times.size() < (times.empty() || times[0] < 0.1 ? 7u : 3u)) {
-            solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
-            times.push_back(solver.solve().seconds);
-          }
-          AccuracyRow row;
-          row.solver = "cartesian";
-          row.disk = disk->name();
-          row.kernel = std::string(kernel_name(kernel.kind));
-          row.sampling = std::string(sampling_name(solver.sampling()));
-          row.accel = std::string(accel_method_name(cfg.accel));
-          row.n = n;
-          row.grid = std::to_string(n) + "x" + std::to_string(n);
-          row.h = grid.hx;
-          row.solve_seconds = median(times);
-          row.accel_seconds = solver.solve_accelerations().seconds;
-          row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
-          row.setup_seconds = solver.setup_seconds();
+          AccuracyRow row = cartesian_row(*disk, n, grid, plain, ref, kernel, cfg);
           row.fftw_pair_seconds = pair_seconds[n];
           finish(row, *disk);
         }
