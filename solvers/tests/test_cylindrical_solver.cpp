@@ -89,6 +89,15 @@ std::vector<double> random_density(const CylindricalGrid& g, int filled, unsigne
   return s;
 }
 
+// The in-plane Phi of sigma by the direct method, from a fresh solver with options o otherwise.
+std::vector<double> direct_phi(const CylindricalGrid& g, CylindricalOptions o, const std::vector<double>& sigma) {
+  o.control.method = SolveMethod::direct;
+  CylindricalSolver solver(g, o);
+  solver.load_grid(sigma);
+  solver.solve();
+  return {solver.phi().begin(), solver.phi().end()};
+}
+
 // ---- Accuracy against exact potentials ----
 
 TEST(CylindricalSolver, KuzminInteriorFieldMatchesExact) {
@@ -188,11 +197,7 @@ TEST(CylindricalSolver, SorConvergesToDirectSolution) {
   const SolveReport& r = sor.solve();
   EXPECT_LE(r.residual, 1e-11);
   EXPECT_GT(r.iterations, 0);
-  o.control.method = SolveMethod::direct;
-  CylindricalSolver direct(g, o);
-  direct.load_grid(sigma);
-  direct.solve();
-  EXPECT_LE(max_rel_diff(sor.phi(), direct.phi()), 1e-9);
+  EXPECT_LE(max_rel_diff(sor.phi(), direct_phi(g, o, sigma)), 1e-9);
 }
 
 TEST(CylindricalSolver, ThreadCountDoesNotChangeTheAnswer) {
@@ -229,11 +234,7 @@ TEST(CylindricalSolver, DirectResidualBelow1e12FromAnyState) {
   EXPECT_LT(r.residual, 1e-12);
   for (int m = 0; m < solver.harmonic_count(); ++m) EXPECT_EQ(solver.harmonic_status(m).iterations, 0);
   // The same answer as from a fresh solver: the previous state is not read.
-  o.control.method = SolveMethod::direct;
-  CylindricalSolver fresh(g, o);
-  fresh.load_grid(second);
-  fresh.solve();
-  EXPECT_LE(max_rel_diff(solver.phi(), fresh.phi()), 1e-15);
+  EXPECT_LE(max_rel_diff(solver.phi(), direct_phi(g, o, second)), 1e-15);
 }
 
 TEST(CylindricalSolver, WarmStartAfterOneCellRotationNeedsFarFewerIterations) {
@@ -457,9 +458,7 @@ TEST(CylindricalSolver, HigherMultipoleOrderIsMoreAccurate) {
   auto o = test_options();
   o.control.method = SolveMethod::direct;
   o.exact_boundary = [&](double r, double phi, double z) { return direct_boundary(g, sigma, r, phi, z); };
-  CylindricalSolver reference(g, o);  // the same grid with the boundary of infinite order
-  reference.load_grid(sigma);
-  reference.solve();
+  const auto reference = direct_phi(g, o, sigma);  // the same grid with the boundary of infinite order
   o.exact_boundary = nullptr;
   double previous = INFINITY, first_vs_exact = 0, last_vs_exact = 0;
   for (int order : {2, 4, 8}) {
@@ -467,7 +466,7 @@ TEST(CylindricalSolver, HigherMultipoleOrderIsMoreAccurate) {
     CylindricalSolver solver(g, o);
     solver.load_grid(sigma);
     solver.solve();
-    const double boundary_error = max_rel_diff(solver.phi(), reference.phi());
+    const double boundary_error = max_rel_diff(solver.phi(), reference);
     EXPECT_LT(boundary_error, 0.5 * previous) << "order " << order;
     previous = boundary_error;
     const double vs_exact =
