@@ -1,3 +1,7 @@
 # bench/: Google Benchmark executables (timings are measured here, never in unit tests).
-add_executable(bench_cartesian bench_cartesian.cpp)
-target_link_libraries(bench_cartesian PRIVATE diskgrav_solvers benchmark::benchmark)
+add_library(diskgrav_bench_support STATIC bench_support.cpp)
+target_link_libraries(diskgrav_bench_support PUBLIC diskgrav_solvers diskgrav_io diskgrav_validation benchmark::benchmark)
+foreach(name bench_cartesian bench_cylindrical)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE diskgrav_bench_support)
+endforeach()

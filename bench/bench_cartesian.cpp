@@ -1,76 +1,111 @@
-// Cartesian solve per kernel beside the bare FFTW r2c + c2r pair on the same padded grid, in one run,
-// so their ratio is free of machine speed. Sizes n = 128 .. 2048 by default; larger with
-// --benchmark_filter (e.g. 'BM_.*/4096'). Planner: $DISKGRAV_PLANNER (default measure).
+// Cartesian backend: the solve per kernel beside the bare FFTW r2c + c2r pair on the same padded grid,
+// in one run, so their ratio is free of machine speed; the setup (plans from wisdom, kernel spectrum),
+// the deposit and the interpolation on their own. Benchmarks are templated on the concrete solver
+// type: no virtual call in the timed loop. Sizes n = 128 .. 2048 by default, up to 16384 with
+// --max-n=N (each size best in its own process: --benchmark_filter='/16384$').
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdlib>
 
+#include "bench_support.hpp"
+#include "bench_workload.hpp"
 #include "diskgrav/cartesian_solver.hpp"
 
 namespace {
 
 using namespace diskgrav;
+using namespace diskgrav::bench;
 
-Planner bench_planner() {
-  const char* p = std::getenv("DISKGRAV_PLANNER");
-  return parse_planner(p && *p ? p : "measure");
-}
-
+// One in-place r2c + c2r pair of the padded 2n x 2n grid with the solver's planner and threads: the
+// reference every solve is divided by (DESIGN.md "Performance conventions").
 void BM_FftwPair(benchmark::State& state) {
+  const PeakMemory memory;
   const int n = static_cast<int>(state.range(0)), N = 2 * n;
-  const std::size_t nxc = N / 2 + 1;
-  FftwBuffer buf(static_cast<std::size_t>(N) * 2 * nxc);
+  FftwBuffer buf(static_cast<std::size_t>(N) * 2 * (N / 2 + 1));
   FftwPlan r2c, c2r;
   {
     Fftw::PlannerLock lock(0);
-    const unsigned flags = planner_flags(bench_planner());
+    const unsigned flags = planner_flags(planner());
     r2c = FftwPlan(fftw_plan_dft_r2c_2d(N, N, buf.data(), buf.complex(), flags));
     c2r = FftwPlan(fftw_plan_dft_c2r_2d(N, N, buf.complex(), buf.data(), flags));
   }
-  Fftw::save_wisdom(bench_planner());
+  Fftw::save_wisdom(planner());
   for (auto _ : state) {
     r2c.execute();
     c2r.execute();
     benchmark::ClobberMemory();
   }
-  state.counters["cells_per_second"] = benchmark::Counter(double(n) * n, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["threads"] = Fftw::resolve_threads(0);
-  state.SetLabel(std::string("planner=") + std::string(planner_name(bench_planner())));
+  set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), 
+               "fftw r2c+c2r " + std::to_string(N) + "^2 planner=" + std::string(planner_name(planner())));
 }
 
-template <KernelKind Kind>
-void BM_CartesianSolve(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const CartesianGrid grid = CartesianGrid::square(n, 1.0);
+template <class Solver>
+Solver make_cartesian(int n, KernelKind kind) {
   CartesianOptions o;
-  o.kernel = {Kind, Kind == KernelKind::softened ? 0.02 : 0.0};
+  o.kernel = {kind, kind == KernelKind::softened ? 0.02 : 0.0};
   o.accel = AccelMethod::finite_difference;  // the potential alone is the timed solve
-  o.planner = bench_planner();
-  CartesianSolver solver(grid, o);
-  std::vector<double> sigma(grid.cells());
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double r2 = grid.xc(i) * grid.xc(i) + grid.yc(j) * grid.yc(j);
-      sigma[static_cast<std::size_t>(j) * n + i] = r2 < 1 ? std::sqrt(1 - r2) : 0.0;
-    }
+  o.planner = planner();
+  return Solver(CartesianGrid::square(n, workload_disk().extent()), o);
+}
+
+// The potential solve; the solver's own phase timers are reported as mean seconds per solve.
+template <class Solver, KernelKind Kind>
+void BM_CartesianSolve(benchmark::State& state) {
+  const PeakMemory memory;
+  const int n = static_cast<int>(state.range(0));
+  Solver solver = make_cartesian<Solver>(n, Kind);
+  solver.load_profile(workload_disk());
+  PhaseCounters phases;
   for (auto _ : state) {
     state.PauseTiming();
-    solver.load_grid(sigma);  // the padded charges are consumed by the in-place transform
+    solver.load_profile(workload_disk());  // the in-place forward transform consumes the charges
     state.ResumeTiming();
-    benchmark::DoNotOptimize(solver.solve().seconds);
+    phases.add(solver.solve());
   }
-  state.counters["cells_per_second"] = benchmark::Counter(double(n) * n, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["threads"] = Fftw::resolve_threads(0);
-  state.SetLabel(solver.options());
+  phases.set(state);
+  set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), solver.options());
 }
 
-#define DISKGRAV_SIZES RangeMultiplier(2)->Range(128, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
-BENCHMARK(BM_FftwPair)->DISKGRAV_SIZES;
-BENCHMARK_TEMPLATE(BM_CartesianSolve, KernelKind::paper)->Name("BM_CartesianSolve/paper")->DISKGRAV_SIZES;
-BENCHMARK_TEMPLATE(BM_CartesianSolve, KernelKind::lattice)->Name("BM_CartesianSolve/lattice")->DISKGRAV_SIZES;
-BENCHMARK_TEMPLATE(BM_CartesianSolve, KernelKind::integrated)->Name("BM_CartesianSolve/integrated")->DISKGRAV_SIZES;
+// Construction with the plans already in wisdom: planning plus the kernel spectrum (phase counters).
+template <class Solver, KernelKind Kind>
+void BM_CartesianSetup(benchmark::State& state) {
+  const PeakMemory memory;
+  const int n = static_cast<int>(state.range(0));
+  make_cartesian<Solver>(n, Kind);  // puts the plans into wisdom
+  std::string options;
+  double plan = 0, spectrum = 0;
+  for (auto _ : state) {
+    Solver solver = make_cartesian<Solver>(n, Kind);
+    plan += solver.setup_report().phase_seconds("plans");
+    spectrum += solver.setup_report().phase_seconds("kernel-spectrum");
+    options = solver.options();
+  }
+  state.counters["plans_seconds"] = benchmark::Counter(plan, benchmark::Counter::kAvgIterations);
+  state.counters["kernel_spectrum_seconds"] = benchmark::Counter(spectrum, benchmark::Counter::kAvgIterations);
+  set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), options);
+}
+
+void register_benchmarks() {
+  const int top = max_n(2048);
+  auto sizes = [&](benchmark::internal::Benchmark* b) {
+    for (int n = 128; n <= top; n *= 2) b->Arg(n);
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+  };
+  using S = CartesianSolver;
+  sizes(benchmark::RegisterBenchmark("BM_FftwPair", BM_FftwPair));
+  sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/paper", BM_CartesianSolve<S, KernelKind::paper>));
+  sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/lattice", BM_CartesianSolve<S, KernelKind::lattice>));
+  sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/integrated", BM_CartesianSolve<S, KernelKind::integrated>));
+  sizes(benchmark::RegisterBenchmark("BM_CartesianSetup/lattice", BM_CartesianSetup<S, KernelKind::lattice>));
+  sizes(benchmark::RegisterBenchmark("BM_Deposit/cartesian", BM_Deposit<S>));
+  sizes(benchmark::RegisterBenchmark("BM_Interpolate/cartesian", BM_Interpolate<S>));
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+template <>
+diskgrav::CartesianSolver diskgrav::bench::make_solver<diskgrav::CartesianSolver>(int n) {
+  return make_cartesian<CartesianSolver>(n, KernelKind::lattice);
+}
+
+int main(int argc, char** argv) { return diskgrav::bench::run(argc, argv, register_benchmarks); }

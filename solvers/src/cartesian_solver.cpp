@@ -69,11 +69,12 @@ CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptio
   if (kernel_accel) product_ = FftwBuffer(padded_rows_ * stride_);
   plan_transforms();
   Fftw::save_wisdom(options_.planner);
+  setup_report_.add_phase("plans", seconds_since(t));
   compute_kernel_spectra();
   phi_.assign(grid_.cells(), 0.0);
   gx_.assign(grid_.cells(), 0.0);
   gy_.assign(grid_.cells(), 0.0);
-  setup_seconds_ = seconds_since(t);
+  setup_report_.add_phase("kernel-spectrum", seconds_since(t));
 }
 
 std::string CartesianSolver::options() const {

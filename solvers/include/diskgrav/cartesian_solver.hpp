@@ -42,8 +42,10 @@ class CartesianSolver final : public GravitySolver {
 
   const CartesianGrid& grid() const { return grid_; }
   const CartesianOptions& settings() const { return options_; }
-  // Seconds spent planning and computing kernel spectra in the constructor.
-  double setup_seconds() const { return setup_seconds_; }
+  // Seconds spent planning and computing kernel spectra in the constructor, and those two phases
+  // ("plans", "kernel-spectrum") on their own.
+  double setup_seconds() const { return setup_report_.seconds; }
+  const SolveReport& setup_report() const { return setup_report_; }
 
   std::string_view name() const override { return "cartesian"; }
   std::string options() const override;
@@ -101,9 +103,8 @@ class CartesianSolver final : public GravitySolver {
   FftwBuffer scratch_;  // one contiguous block of columns per thread
   std::vector<double> phi_, gx_, gy_;
   double mass_ = 0;
-  double setup_seconds_ = 0;
   bool solved_ = false;
-  SolveReport report_, accel_report_;
+  SolveReport report_, accel_report_, setup_report_;
 };
 
 }  // namespace diskgrav
