@@ -1,16 +1,19 @@
 # Finds every dependency as DESIGN.md says: FFTW with pkg-config and find_library, HDF5 and MPI with
 # CMake's own modules. Exposes imported targets only.
 find_package(PkgConfig REQUIRED)
+# Double and single precision (fftw3f: the Cartesian solver's single-precision option), each with its
+# OpenMP threads library.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_library(FFTW3_OMP_LIBRARY NAMES fftw3_omp HINTS ${FFTW3_LIBRARY_DIRS} REQUIRED)
+find_library(FFTW3F_OMP_LIBRARY NAMES fftw3f_omp HINTS ${FFTW3F_LIBRARY_DIRS} REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 if(NOT TARGET FFTW3::fftw3)
   add_library(FFTW3::fftw3 INTERFACE IMPORTED)
-  target_link_libraries(FFTW3::fftw3 INTERFACE PkgConfig::FFTW3)
-  add_library(FFTW3::omp UNKNOWN IMPORTED)
-  set_target_properties(FFTW3::omp PROPERTIES IMPORTED_LOCATION ${FFTW3_OMP_LIBRARY})
-  target_link_libraries(FFTW3::omp INTERFACE FFTW3::fftw3 OpenMP::OpenMP_CXX)
+  target_link_libraries(FFTW3::fftw3 INTERFACE PkgConfig::FFTW3 PkgConfig::FFTW3F)
+  add_library(FFTW3::omp INTERFACE IMPORTED)
+  target_link_libraries(FFTW3::omp INTERFACE ${FFTW3_OMP_LIBRARY} ${FFTW3F_OMP_LIBRARY} FFTW3::fftw3 OpenMP::OpenMP_CXX)
 endif()
 
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -40,19 +40,36 @@ std::string_view accel_method_name(AccelMethod m) {
   return m == AccelMethod::kernel ? "kernel" : "fd";
 }
 
-std::size_t CartesianSolver::memory_bytes(const CartesianGrid& g, const CartesianOptions& o) {
+Precision parse_precision(std::string_view name) {
+  if (name == "double") return Precision::double_precision;
+  if (name == "single") return Precision::single_precision;
+  throw InputError("unknown precision '" + std::string(name) + "' (known: double, single)");
+}
+
+std::string_view precision_name(Precision p) {
+  return p == Precision::single_precision ? "single" : "double";
+}
+
+template <class Real>
+std::size_t BasicCartesianSolver<Real>::memory_bytes(const CartesianGrid& g, const CartesianOptions& o) {
   const std::size_t nx = g.nx, ny = g.ny;
   const std::size_t work = 2 * ny * 2 * (nx + 1);
   // Plus the column scratch: at most 16 columns of 2ny complex values per thread.
   const std::size_t scratch = 2 * 16 * 2 * ny * static_cast<std::size_t>(Fftw::resolve_threads(o.threads));
-  std::size_t doubles = work + (ny + 1) * (nx + 1) + 3 * nx * ny + scratch;
-  if (o.accel == AccelMethod::kernel) doubles += work + (ny + 1) * (nx - 1) + (ny - 1) * (nx + 1);
-  return doubles * sizeof(double);
+  std::size_t reals = work + (ny + 1) * (nx + 1) + scratch;
+  if (o.accel == AccelMethod::kernel) reals += work + (ny + 1) * (nx - 1) + (ny - 1) * (nx + 1);
+  // Phi, gx, gy in double; in single precision the kernel spectrum is computed in double first.
+  std::size_t bytes = reals * sizeof(Real) + 3 * nx * ny * sizeof(double);
+  if constexpr (!std::is_same_v<Real, double>) bytes += (ny + 1) * (nx + 1) * sizeof(double);
+  return bytes;
 }
 
-CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptions& options)
+template <class Real>
+BasicCartesianSolver<Real>::BasicCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options)
     : grid_(grid), options_(options) {
   grid_.validate();
+  if (options_.precision != precision)
+    throw std::logic_error("BasicCartesianSolver: options ask for another precision");
   if (options_.kernel.kind == KernelKind::softened &&
       !(options_.kernel.softening > 0 && std::isfinite(options_.kernel.softening)))
     throw InputError("kernel 'softened' needs a positive softening length");
@@ -64,9 +81,9 @@ CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptio
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   stride_ = 2 * (nx + 1);
   padded_rows_ = 2 * ny;
-  work_ = FftwBuffer(padded_rows_ * stride_);
+  work_ = Buffer(padded_rows_ * stride_);
   const bool kernel_accel = options_.accel == AccelMethod::kernel;
-  if (kernel_accel) product_ = FftwBuffer(padded_rows_ * stride_);
+  if (kernel_accel) product_ = Buffer(padded_rows_ * stride_);
   plan_transforms();
   Fftw::save_wisdom(options_.planner);
   setup_report_.add_phase("plans", seconds_since(t));
@@ -77,12 +94,14 @@ CartesianSolver::CartesianSolver(const CartesianGrid& grid, const CartesianOptio
   setup_report_.add_phase("kernel-spectrum", seconds_since(t));
 }
 
-std::string CartesianSolver::options() const {
+template <class Real>
+std::string BasicCartesianSolver<Real>::options() const {
   std::string s = "kernel=" + std::string(kernel_name(options_.kernel.kind));
   if (options_.kernel.kind == KernelKind::softened)
     s += " softening=" + std::to_string(options_.kernel.softening);
   s += " accel=" + std::string(accel_method_name(options_.accel));
   s += " planner=" + std::string(planner_name(options_.planner));
+  s += " precision=" + std::string(precision_name(precision));
   s += " threads=" + std::to_string(threads_);
   return s;
 }
@@ -91,7 +110,8 @@ std::string CartesianSolver::options() const {
 // many-transform with FFTW's threads. Columns: blocks of block_ adjacent columns are copied into a
 // per-thread contiguous scratch (small enough for the cache), transformed there by single-threaded
 // c2c plans of length 2ny, multiplied, transformed back and copied out, OpenMP threads block by block.
-void CartesianSolver::plan_transforms() {
+template <class Real>
+void BasicCartesianSolver<Real>::plan_transforms() {
   const int nx = grid_.nx, ny = grid_.ny;
   const int n_row = 2 * nx, n_col = static_cast<int>(padded_rows_);
   const int ncols = nx + 1;  // complex columns of the half-complex spectrum
@@ -101,22 +121,23 @@ void CartesianSolver::plan_transforms() {
   block_ = std::clamp<std::size_t>(512 * 1024 / (16 * n_col), 1, 16);
   const int width = static_cast<int>(std::min<std::size_t>(block_, ncols));
   const int tail = static_cast<int>(ncols % block_);
-  fftw_complex* w = work_.complex();
+  using Api = FftwApi<Real>;
+  Complex* w = work_.complex();
   // One scratch block per thread; each slice starts a whole block after the last, so all share the
   // alignment of the planning slice (new-array execution requires it).
-  scratch_ = FftwBuffer(2 * block_ * padded_rows_ * static_cast<std::size_t>(threads_));
-  fftw_complex* z = scratch_.complex();
+  scratch_ = Buffer(2 * block_ * padded_rows_ * static_cast<std::size_t>(threads_));
+  Complex* z = scratch_.complex();
   {
     Fftw::PlannerLock lock(threads_);
-    rows_forward_ = FftwPlan(fftw_plan_many_dft_r2c(1, &n_row, ny, work_.data(), nullptr, 1, static_cast<int>(stride_),
-                                                    w, nullptr, 1, ncols, flags));
-    rows_backward_ = FftwPlan(fftw_plan_many_dft_c2r(1, &n_row, ny, w, nullptr, 1, ncols, work_.data(), nullptr, 1,
-                                                     static_cast<int>(stride_), flags));
+    rows_forward_ = Plan(Api::plan_many_r2c(1, &n_row, ny, work_.data(), nullptr, 1, static_cast<int>(stride_),
+                                            w, nullptr, 1, ncols, flags));
+    rows_backward_ = Plan(Api::plan_many_c2r(1, &n_row, ny, w, nullptr, 1, ncols, work_.data(), nullptr, 1,
+                                             static_cast<int>(stride_), flags));
   }
   {
     Fftw::PlannerLock lock(1);
     auto columns = [&](int howmany, int sign) {
-      return FftwPlan(fftw_plan_many_dft(1, &n_col, howmany, z, nullptr, 1, n_col, z, nullptr, 1, n_col, sign, flags));
+      return Plan(Api::plan_many_dft(1, &n_col, howmany, z, nullptr, 1, n_col, z, nullptr, 1, n_col, sign, flags));
     };
     if (static_cast<std::size_t>(ncols) >= block_) {
       columns_forward_ = columns(width, FFTW_FORWARD);
@@ -132,29 +153,38 @@ void CartesianSolver::plan_transforms() {
   if (!rows_forward_ || !rows_backward_ || !full_ok || !tail_ok)
     throw InputError("FFTW could not plan the padded " + std::to_string(2 * nx) + " x " + std::to_string(2 * ny) +
                      " transforms (planner 'wisdom-only' without wisdom?)");
-  if (product_.size() && fftw_alignment_of(product_.data()) != fftw_alignment_of(work_.data()))
+  if (product_.size() && Api::alignment_of(product_.data()) != Api::alignment_of(work_.data()))
     throw std::logic_error("FFTW buffers differ in alignment");
 }
 
 // Real-to-real transforms of the kernel samples. Each is done once, so planned with FFTW_ESTIMATE.
 // The scale s = hx hy / (Nx Ny) folds the charge q = sigma hx hy and the unnormalised inverse
-// transform into the spectrum; the potential spectrum also carries the sign of Phi = -q * K.
-void CartesianSolver::compute_kernel_spectra() {
+// transform into the spectrum; the potential spectrum also carries the sign of Phi = -q * K. They are
+// computed in double in any precision, then stored in Real.
+template <class Real>
+void BasicCartesianSolver<Real>::compute_kernel_spectra() {
   const int nx = grid_.nx, ny = grid_.ny;
   const double scale = grid_.hx * grid_.hy / (4.0 * nx * ny);
   const GreenKernel kernel(options_.kernel, grid_.hx, grid_.hy);
-  auto transform = [&](FftwBuffer& buf, int rows, int cols, fftw_r2r_kind ky, fftw_r2r_kind kx, auto value) {
-    buf = FftwBuffer(static_cast<std::size_t>(rows) * cols);
+  auto transform = [&](Buffer& buf, int rows, int cols, fftw_r2r_kind ky, fftw_r2r_kind kx, auto value) {
+    const std::size_t count = static_cast<std::size_t>(rows) * cols;
+    FftwBuffer spectrum(count);
     FftwPlan plan;
     {
       Fftw::PlannerLock lock(threads_);
-      plan = FftwPlan(fftw_plan_r2r_2d(rows, cols, buf.data(), buf.data(), ky, kx, FFTW_ESTIMATE));
+      plan = FftwPlan(fftw_plan_r2r_2d(rows, cols, spectrum.data(), spectrum.data(), ky, kx, FFTW_ESTIMATE));
     }
-    double* d = buf.data();
+    double* d = spectrum.data();
 #pragma omp parallel for num_threads(threads_) schedule(static)
     for (int j = 0; j < rows; ++j)
       for (int i = 0; i < cols; ++i) d[static_cast<std::size_t>(j) * cols + i] = value(i, j) * scale;
     plan.execute();
+    if constexpr (std::is_same_v<Real, double>) {
+      buf = std::move(spectrum);
+    } else {
+      buf = Buffer(count);
+      std::copy_n(d, count, buf.data());
+    }
   };
   transform(potential_spectrum_, ny + 1, nx + 1, FFTW_REDFT00, FFTW_REDFT00,
             [&](int i, int j) { return -kernel.potential(i, j); });
@@ -166,15 +196,17 @@ void CartesianSolver::compute_kernel_spectra() {
             [&](int i, int j) { return kernel.force(i, j + 1).y; });
 }
 
-Vec2 CartesianSolver::cell_centre(std::size_t cell) const {
+template <class Real>
+Vec2 BasicCartesianSolver<Real>::cell_centre(std::size_t cell) const {
   const int i = static_cast<int>(cell % grid_.nx), j = static_cast<int>(cell / grid_.nx);
   return {grid_.xc(i), grid_.yc(j)};
 }
 
-void CartesianSolver::load_profile(const DensityField& field) {
+template <class Real>
+void BasicCartesianSolver<Real>::load_profile(const DensityField& field) {
   const int nx = grid_.nx, ny = grid_.ny;
   const bool average = sampling() == Sampling::cell_average;
-  double* w = work_.data();
+  Real* w = work_.data();
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 4)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -185,7 +217,8 @@ void CartesianSolver::load_profile(const DensityField& field) {
   finish_load();
 }
 
-void CartesianSolver::load_grid(std::span<const double> sigma) {
+template <class Real>
+void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   if (sigma.size() != grid_.cells())
     throw InputError("density has " + std::to_string(sigma.size()) + " values, the grid " +
@@ -195,19 +228,20 @@ void CartesianSolver::load_grid(std::span<const double> sigma) {
     if (!std::isfinite(sigma[c]) || sigma[c] < 0)
       throw InputError("density at cell (j=" + std::to_string(c / nx) + ", i=" + std::to_string(c % nx) +
                        ") is " + std::to_string(sigma[c]) + ": must be finite and non-negative");
-  double* w = work_.data();
+  Real* w = work_.data();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t j = 0; j < ny; ++j)
     std::copy_n(sigma.data() + j * nx, nx, w + padded(j, 0));
   finish_load();
 }
 
-void CartesianSolver::deposit(const ParticleView& p) {
+template <class Real>
+void BasicCartesianSolver<Real>::deposit(const ParticleView& p) {
   if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
     throw InputError("particle arrays x, y, m differ in length");
   const std::size_t nx = grid_.nx, ny = grid_.ny;
-  double* w = work_.data();
-  for (std::size_t j = 0; j < ny; ++j) std::fill_n(w + padded(j, 0), nx, 0.0);
+  Real* w = work_.data();
+  for (std::size_t j = 0; j < ny; ++j) std::fill_n(w + padded(j, 0), nx, Real(0));
   const double inv_area = 1 / grid_.cell_area();
   for (std::size_t n = 0; n < p.m.size(); ++n) {
     if (!std::isfinite(p.m[n]) || p.m[n] < 0)
@@ -217,7 +251,7 @@ void CartesianSolver::deposit(const ParticleView& p) {
       throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
                        std::to_string(p.y[n]) + ") deposits mass outside the grid");
     const double q = p.m[n] * inv_area;
-    double* c = w + padded(s->j, s->i);
+    Real* c = w + padded(s->j, s->i);
     c[0] += q * s->w00();
     c[1] += q * s->w10();
     c[stride_] += q * s->w01();
@@ -226,43 +260,45 @@ void CartesianSolver::deposit(const ParticleView& p) {
   finish_load();
 }
 
-void CartesianSolver::finish_load() {
+template <class Real>
+void BasicCartesianSolver<Real>::finish_load() {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
-  double* w = work_.data();
+  Real* w = work_.data();
   double mass = 0;
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : mass)
   for (std::size_t j = 0; j < padded_rows_; ++j) {
-    double* row = w + padded(j, 0);
+    Real* row = w + padded(j, 0);
     if (j < ny) {
       for (std::size_t i = 0; i < nx; ++i) mass += row[i];
-      std::fill(row + nx, row + stride_, 0.0);
+      std::fill(row + nx, row + stride_, Real(0));
     } else {
-      std::fill(row, row + stride_, 0.0);
+      std::fill(row, row + stride_, Real(0));
     }
   }
   mass_ = mass * grid_.cell_area();
   solved_ = false;
 }
 
+template <class Real>
 template <class Multiply>
-void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply multiply) const {
+void BasicCartesianSolver<Real>::column_pass(bool transform_forward, Real* out, Multiply multiply) const {
   const std::size_t ncols = grid_.nx + 1, rows = padded_rows_, blocks = (ncols + block_ - 1) / block_;
   // The charge spectrum is needed again by the force kernels: then it goes back into work_.
   const bool keep_spectrum = transform_forward && options_.accel == AccelMethod::kernel;
-  double* w = work_.data();
+  Real* w = work_.data();
   // Dynamic: a thread slowed by another process on its core must not hold the others up.
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t c0 = b * block_, width = std::min(block_, ncols - c0);
     const bool tail = width < block_;
-    double* z = scratch_.data() + 2 * block_ * rows * static_cast<std::size_t>(omp_get_thread_num());
+    Real* z = scratch_.data() + 2 * block_ * rows * static_cast<std::size_t>(omp_get_thread_num());
     // Column c of the block is z[2 (c rows + ky)]: gather the block from the half-complex rows.
     for (std::size_t ky = 0; ky < rows; ++ky)
       for (std::size_t c = 0; c < width; ++c) {
         z[2 * (c * rows + ky)] = w[2 * (ky * ncols + c0 + c)];
         z[2 * (c * rows + ky) + 1] = w[2 * (ky * ncols + c0 + c) + 1];
       }
-    fftw_complex* zc = reinterpret_cast<fftw_complex*>(z);
+    Complex* zc = reinterpret_cast<Complex*>(z);
     if (transform_forward) (tail ? tail_forward_ : columns_forward_).execute_dft(zc, zc);
     if (keep_spectrum)
       for (std::size_t ky = 0; ky < rows; ++ky)
@@ -283,11 +319,12 @@ void CartesianSolver::column_pass(bool transform_forward, double* out, Multiply 
 
 // Half-complex spectrum of the padded grid: rows ky = 0 .. 2ny - 1, columns kx = 0 .. nx. The even
 // kernel's spectrum at ky > ny is that at 2ny - ky.
-void CartesianSolver::potential_columns(double* out) const {
+template <class Real>
+void BasicCartesianSolver<Real>::potential_columns(Real* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
-  const double* k = potential_spectrum_.data();
-  column_pass(true, out, [&](std::size_t ky, std::size_t kx, double* z) {
-    const double f = k[(ky <= ny ? ky : padded_rows_ - ky) * (nx + 1) + kx];
+  const Real* k = potential_spectrum_.data();
+  column_pass(true, out, [&](std::size_t ky, std::size_t kx, Real* z) {
+    const Real f = k[(ky <= ny ? ky : padded_rows_ - ky) * (nx + 1) + kx];
     z[0] *= f;
     z[1] *= f;
   });
@@ -296,13 +333,14 @@ void CartesianSolver::potential_columns(double* out) const {
 // g^ = i s Y q^, Y the RODFT00 x REDFT00 samples of D (stored scaled by s); the odd axis is shifted by
 // one (its samples start at 1) and its spectrum vanishes at 0 and at the fold; at ky > ny the odd-in-y
 // spectrum changes sign.
-void CartesianSolver::force_columns(int component, double* out) const {
+template <class Real>
+void BasicCartesianSolver<Real>::force_columns(int component, Real* out) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
-  const double* fx = force_spectrum_x_.data();
-  const double* fy = force_spectrum_y_.data();
-  column_pass(false, out, [&](std::size_t ky, std::size_t kx, double* z) {
+  const Real* fx = force_spectrum_x_.data();
+  const Real* fy = force_spectrum_y_.data();
+  column_pass(false, out, [&](std::size_t ky, std::size_t kx, Real* z) {
     const std::size_t kyf = ky <= ny ? ky : padded_rows_ - ky;
-    double c = 0;
+    Real c = 0;
     if (component == 0) {
       if (kx != 0 && kx != nx) c = fx[kyf * (nx - 1) + kx - 1];
     } else if (kyf != 0 && kyf != ny) {
@@ -310,18 +348,19 @@ void CartesianSolver::force_columns(int component, double* out) const {
       if (ky > ny) c = -c;
     }
     // (re + i im) * (i c)
-    const double re = z[0], im = z[1];
+    const Real re = z[0], im = z[1];
     z[0] = -im * c;
     z[1] = re * c;
   });
 }
 
-void CartesianSolver::extract(const double* from, std::vector<double>& to, bool& finite) const {
+template <class Real>
+void BasicCartesianSolver<Real>::extract(const Real* from, std::vector<double>& to, bool& finite) const {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   bool ok = true;
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(&& : ok)
   for (std::size_t j = 0; j < ny; ++j) {
-    const double* src = from + padded(j, 0);
+    const Real* src = from + padded(j, 0);
     double* dst = to.data() + j * nx;
     for (std::size_t i = 0; i < nx; ++i) {
       dst[i] = src[i];
@@ -331,16 +370,17 @@ void CartesianSolver::extract(const double* from, std::vector<double>& to, bool&
   finite = ok;
 }
 
-const SolveReport& CartesianSolver::solve() {
+template <class Real>
+const SolveReport& BasicCartesianSolver<Real>::solve() {
   report_.clear();
   auto t = Clock::now();
   // Force kernels need the charge spectrum again: then the product goes to a second buffer.
-  double* out = options_.accel == AccelMethod::kernel ? product_.data() : work_.data();
+  Real* out = options_.accel == AccelMethod::kernel ? product_.data() : work_.data();
   rows_forward_.execute();  // the ny charge rows; the other ny rows are zero and stay zero
   report_.add_phase("forward-rows", seconds_since(t));
   potential_columns(out);   // column transforms, multiply, inverse column transforms, in cache
   report_.add_phase("columns-multiply", seconds_since(t));
-  rows_backward_.execute_c2r(reinterpret_cast<fftw_complex*>(out), out);  // only the ny wanted rows
+  rows_backward_.execute_c2r(reinterpret_cast<Complex*>(out), out);  // only the ny wanted rows
   report_.add_phase("inverse-rows", seconds_since(t));
   bool finite = true;
   extract(out, phi_, finite);
@@ -351,7 +391,8 @@ const SolveReport& CartesianSolver::solve() {
   return report_;
 }
 
-const SolveReport& CartesianSolver::solve_accelerations() {
+template <class Real>
+const SolveReport& BasicCartesianSolver<Real>::solve_accelerations() {
   if (!solved_) throw std::logic_error("solve_accelerations() before solve()");
   accel_report_.clear();
   auto t = Clock::now();
@@ -360,11 +401,11 @@ const SolveReport& CartesianSolver::solve_accelerations() {
     differentiate_phi();
     accel_report_.add_phase("differences", seconds_since(t));
   } else {
-    double* out = product_.data();
+    Real* out = product_.data();
     for (int c = 0; c < 2; ++c) {
       force_columns(c, out);
       accel_report_.add_phase(c == 0 ? "columns-multiply-x" : "columns-multiply-y", seconds_since(t));
-      rows_backward_.execute_c2r(reinterpret_cast<fftw_complex*>(out), out);
+      rows_backward_.execute_c2r(reinterpret_cast<Complex*>(out), out);
       accel_report_.add_phase(c == 0 ? "inverse-rows-x" : "inverse-rows-y", seconds_since(t));
       bool ok = true;
       extract(out, c == 0 ? gx_ : gy_, ok);
@@ -377,7 +418,8 @@ const SolveReport& CartesianSolver::solve_accelerations() {
 }
 
 // g = -grad Phi by second-order differences: central inside, one-sided three-point at the edges.
-void CartesianSolver::differentiate_phi() {
+template <class Real>
+void BasicCartesianSolver<Real>::differentiate_phi() {
   const int nx = grid_.nx, ny = grid_.ny;
   const double ax = -0.5 / grid_.hx, ay = -0.5 / grid_.hy;
   const double* f = phi_.data();
@@ -397,11 +439,13 @@ void CartesianSolver::differentiate_phi() {
   }
 }
 
-std::span<const double> CartesianSolver::accel(int component) const {
+template <class Real>
+std::span<const double> BasicCartesianSolver<Real>::accel(int component) const {
   return component == 0 ? std::span<const double>(gx_) : std::span<const double>(gy_);
 }
 
-void CartesianSolver::interpolate(std::span<const Vec2> points, std::span<double> phi,
+template <class Real>
+void BasicCartesianSolver<Real>::interpolate(std::span<const Vec2> points, std::span<double> phi,
                                   std::span<Vec2> g) const {
   if (phi.size() != points.size() || g.size() != points.size())
     throw std::invalid_argument("interpolate: output spans differ in length from the points");
@@ -414,5 +458,19 @@ void CartesianSolver::interpolate(std::span<const Vec2> points, std::span<double
     g[n] = {s->interpolate(gx_.data(), grid_.nx), s->interpolate(gy_.data(), grid_.nx)};
   }
 }
+
+std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, const CartesianOptions& options) {
+  if (options.precision == Precision::single_precision)
+    return std::make_unique<CartesianSolverSingle>(grid, options);
+  return std::make_unique<CartesianSolver>(grid, options);
+}
+
+std::size_t cartesian_memory_bytes(const CartesianGrid& grid, const CartesianOptions& options) {
+  return options.precision == Precision::single_precision ? CartesianSolverSingle::memory_bytes(grid, options)
+                                                          : CartesianSolver::memory_bytes(grid, options);
+}
+
+template class BasicCartesianSolver<double>;
+template class BasicCartesianSolver<float>;
 
 }  // namespace diskgrav

@@ -25,6 +25,7 @@ bool& wisdom_changed() {
   static bool changed = false;
   return changed;
 }
+std::filesystem::path single_wisdom(const std::filesystem::path& path) { return path.string() + ".single"; }
 }  // namespace
 
 Planner parse_planner(std::string_view name) {
@@ -57,21 +58,26 @@ unsigned planner_flags(Planner p) {
   return FFTW_ESTIMATE;
 }
 
-FftwBuffer::FftwBuffer(std::size_t count)
-    : data_(static_cast<double*>(fftw_malloc(sizeof(double) * std::max<std::size_t>(count, 1)))),
+template <class Real>
+BasicFftwBuffer<Real>::BasicFftwBuffer(std::size_t count)
+    : data_(static_cast<Real*>(FftwApi<Real>::malloc(sizeof(Real) * std::max<std::size_t>(count, 1)))),
       size_(count) {
-  if (!data_) throw InputError("out of memory allocating " + std::to_string(count * 8) + " bytes");
-  std::fill_n(data_.get(), count, 0.0);
+  if (!data_) throw InputError("out of memory allocating " + std::to_string(count * sizeof(Real)) + " bytes");
+  std::fill_n(data_.get(), count, Real(0));
 }
+template class BasicFftwBuffer<double>;
+template class BasicFftwBuffer<float>;
 
 Fftw::PlannerLock::PlannerLock(int threads) : lock_(planner_mutex()) {
   static const bool initialised = [] {
     fftw_init_threads();
+    fftwf_init_threads();
     return true;
   }();
   (void)initialised;
   load_wisdom();
   fftw_plan_with_nthreads(resolve_threads(threads));
+  fftwf_plan_with_nthreads(resolve_threads(threads));
   wisdom_changed() = true;
 }
 
@@ -93,6 +99,7 @@ void Fftw::load_wisdom() {
   static const bool loaded = [] {
     const auto path = wisdom_path();
     if (std::filesystem::exists(path)) fftw_import_wisdom_from_filename(path.c_str());
+    if (std::filesystem::exists(single_wisdom(path))) fftwf_import_wisdom_from_filename(single_wisdom(path).c_str());
     return true;
   }();
   (void)loaded;
@@ -106,22 +113,28 @@ void Fftw::save_wisdom(Planner planner) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   // Atomic: write beside, then rename, so a concurrent reader never sees half a wisdom file.
-  const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  if (fftw_export_wisdom_to_filename(tmp.c_str())) std::filesystem::rename(tmp, path, ec);
-  if (ec) std::filesystem::remove(tmp, ec);
+  auto save = [&](const std::filesystem::path& to, int (*export_to)(const char*)) {
+    const auto tmp = to.string() + ".tmp." + std::to_string(::getpid());
+    if (export_to(tmp.c_str())) std::filesystem::rename(tmp, to, ec);
+    if (ec) std::filesystem::remove(tmp, ec);
+  };
+  save(path, fftw_export_wisdom_to_filename);
+  save(single_wisdom(path), fftwf_export_wisdom_to_filename);
   wisdom_changed() = false;
 }
 
 std::string Fftw::version() { return fftw_version; }
 
+template <class Real>
 double time_fftw_pair(int nx, int ny, Planner planner, int threads, int repeats) {
+  using Api = FftwApi<Real>;
   const std::size_t nxc = static_cast<std::size_t>(nx / 2 + 1);
-  FftwBuffer buf(static_cast<std::size_t>(ny) * 2 * nxc);
-  FftwPlan r2c, c2r;
+  BasicFftwBuffer<Real> buf(static_cast<std::size_t>(ny) * 2 * nxc);
+  BasicFftwPlan<Real> r2c, c2r;
   {
     Fftw::PlannerLock lock(threads);
-    r2c = FftwPlan(fftw_plan_dft_r2c_2d(ny, nx, buf.data(), buf.complex(), planner_flags(planner)));
-    c2r = FftwPlan(fftw_plan_dft_c2r_2d(ny, nx, buf.complex(), buf.data(), planner_flags(planner)));
+    r2c = BasicFftwPlan<Real>(Api::plan_r2c_2d(ny, nx, buf.data(), buf.complex(), planner_flags(planner)));
+    c2r = BasicFftwPlan<Real>(Api::plan_c2r_2d(ny, nx, buf.complex(), buf.data(), planner_flags(planner)));
   }
   if (!r2c || !c2r) throw InputError("FFTW could not plan the reference pair (wisdom-only without wisdom?)");
   std::vector<double> seconds;
@@ -135,5 +148,7 @@ double time_fftw_pair(int nx, int ny, Planner planner, int threads, int repeats)
   std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
   return seconds[seconds.size() / 2];
 }
+template double time_fftw_pair<double>(int, int, Planner, int, int);
+template double time_fftw_pair<float>(int, int, Planner, int, int);
 
 }  // namespace diskgrav

@@ -60,6 +60,24 @@ TEST_P(EveryKernel, ConvolutionEqualsDirectSum) {
   EXPECT_LE(max_rel_diff(solver.accel(1), direct.gy), 1e-12);
 }
 
+// Single precision (fftwf): the same convolution to float round-off, and visibly not double.
+TEST_P(EveryKernel, SinglePrecisionEqualsDirectSumToFloatRoundOff) {
+  auto o = options_for(GetParam());
+  o.precision = Precision::single_precision;
+  const auto solver = make_cartesian_solver(grid37x23, o);
+  EXPECT_NE(solver->options().find("precision=single"), std::string::npos);
+  const auto sigma = random_density(grid37x23, 7);
+  solver->load_grid(sigma);
+  solver->solve();
+  solver->solve_accelerations();
+  const DirectSum direct = direct_sum(grid37x23, o.kernel, sigma);
+  const double phi_err = max_rel_diff(solver->phi(), direct.phi);
+  EXPECT_LE(phi_err, 2e-6);
+  EXPECT_GT(phi_err, 1e-10);  // float transforms, not double ones
+  EXPECT_LE(max_rel_diff(solver->accel(0), direct.gx), 2e-6);
+  EXPECT_LE(max_rel_diff(solver->accel(1), direct.gy), 2e-6);
+}
+
 TEST_P(EveryKernel, PotentialIsLinearInDensity) {
   CartesianSolver solver(grid37x23, options_for(GetParam()));
   const auto s1 = random_density(grid37x23, 1), s2 = random_density(grid37x23, 2);
@@ -181,6 +199,25 @@ TEST(CartesianSolver, GridTooLargeForMemoryIsRefusedBeforeAllocating) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("needs"), std::string::npos) << e.what();
   }
+}
+
+TEST(CartesianSolver, SinglePrecisionHoldsAboutHalfTheTransformMemory) {
+  const CartesianGrid g = CartesianGrid::square(1024, 1.0);
+  auto o = options_for(KernelKind::lattice, AccelMethod::kernel);
+  const double f64 = static_cast<double>(cartesian_memory_bytes(g, o));
+  o.precision = Precision::single_precision;
+  const double f32 = static_cast<double>(cartesian_memory_bytes(g, o));
+  // Transform buffers (two padded 4 n^2 grids, three n^2 kernel spectra) halve, 4 bytes saved per
+  // value; Phi, gx, gy stay double and the kernel spectrum is made in double first (n^2 doubles).
+  const double nn = 1024.0 * 1024.0;
+  EXPECT_NEAR(f64 - f32, (2 * 4 * nn + 3 * nn) * 4 - 8 * nn, 0.02 * f64);
+}
+
+TEST(CartesianSolver, PrecisionOtherThanTheTypesIsALogicError) {
+  auto o = options_for(KernelKind::paper);
+  o.precision = Precision::single_precision;
+  EXPECT_THROW(CartesianSolver(grid37x23, o), std::logic_error);
+  EXPECT_THROW(parse_precision("half"), InputError);
 }
 
 TEST(CartesianSolver, InvalidGridIsRefused) {

@@ -158,7 +158,8 @@ namespace {
 void set_orders(AccuracyRow& row, const std::vector<AccuracyRow>& rows) {
   row.order_phi = row.order_g = std::numeric_limits<double>::quiet_NaN();
   for (auto it = rows.rbegin(); it != rows.rend(); ++it)
-    if (it->solver == row.solver && it->disk == row.disk && it->kernel == row.kernel && it->n < row.n) {
+    if (it->solver == row.solver && it->disk == row.disk && it->kernel == row.kernel &&
+        it->precision == row.precision && it->n < row.n) {
       const double ratio = std::log2(static_cast<double>(row.n) / it->n);
       row.order_phi = order(it->err.phi_l2, row.err.phi_l2) / ratio;
       row.order_g = order(it->err.g_p90, row.err.g_p90) / ratio;
@@ -190,14 +191,16 @@ AccuracyRow measured_row(GravitySolver& solver, double setup_seconds, const Anal
 // One Cartesian row: the median solve time of repeated solves (each consumes its loaded density):
 // seven while a solve is quick (noise dominates there), three beyond 0.1 s.
 AccuracyRow cartesian_row(const AnalyticDisk& disk, int n, const CartesianGrid& grid, const Reference& plain,
-                          const Reference& ref, const KernelSpec& kernel, const AccuracyConfig& cfg) {
-  CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
+                          const Reference& ref, const KernelSpec& kernel, Precision precision,
+                          const AccuracyConfig& cfg) {
+  const auto solver = make_cartesian_solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner, precision});
   std::vector<double> times;
   while (times.size() < (times.empty() || times[0] < 0.1 ? 7u : 3u)) {
-    solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
-    times.push_back(solver.solve().seconds);
+    solver->load_grid(solver->sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
+    times.push_back(solver->solve().seconds);
   }
-  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hx);
+  AccuracyRow row = measured_row(*solver, solver->setup_seconds(), disk, ref, n, grid.hx);
+  row.precision = std::string(precision_name(precision));
   row.kernel = std::string(kernel_name(kernel.kind));
   row.accel = std::string(accel_method_name(cfg.accel));
   row.grid = std::to_string(n) + "x" + std::to_string(n);
@@ -244,7 +247,7 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
   for (int n : cfg.ns)
     if (n < 8) throw InputError("resolution n = " + std::to_string(n) + " is below 8");
   std::vector<AccuracyRow> rows;
-  std::map<int, double> pair_seconds;
+  std::map<std::pair<int, bool>, double> pair_seconds;  // (n, single precision)
   auto finish = [&](AccuracyRow row, const AnalyticDisk& disk) {
     row.mass_outside = disk.mass_outside_extent();
     set_orders(row, rows);
@@ -256,15 +259,21 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
       if (cfg.cartesian) {
         const CartesianGrid grid = CartesianGrid::square(n, disk->extent());
         const Reference plain = reference_on(*disk, grid);
-        if (!pair_seconds.count(n)) pair_seconds[n] = time_fftw_pair(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
         for (const KernelSpec& kernel : kernels) {
           if (!has_reference(*disk, kernel.kind)) continue;
           const Reference softened =
               kernel.kind == KernelKind::softened ? reference_on(*disk, grid, kernel.softening) : Reference{};
           const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
-          AccuracyRow row = cartesian_row(*disk, n, grid, plain, ref, kernel, cfg);
-          row.fftw_pair_seconds = pair_seconds[n];
-          finish(row, *disk);
+          for (Precision precision : cfg.precisions) {
+            const bool single = precision == Precision::single_precision;
+            double& pair = pair_seconds[{n, single}];
+            if (pair == 0)
+              pair = single ? time_fftw_pair<float>(2 * n, 2 * n, cfg.planner, cfg.threads, 3)
+                            : time_fftw_pair<double>(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
+            AccuracyRow row = cartesian_row(*disk, n, grid, plain, ref, kernel, precision, cfg);
+            row.fftw_pair_seconds = pair;
+            finish(row, *disk);
+          }
         }
       }
       if (cfg.cylindrical && n <= cfg.cylindrical_max_n) {
@@ -280,14 +289,14 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
 
 std::string markdown_table(const std::vector<AccuracyRow>& rows) {
   std::string s =
-      "| solver | disk | kernel / method | sampling | accel | n | grid | h | Phi L2 | Phi max | g p50 | g p90 | "
+      "| solver | disk | kernel / method | precision | sampling | accel | n | grid | h | Phi L2 | Phi max | g p50 | g p90 | "
       "g p99 | g max | order Phi | order g90 | iterations | solve s | accel s | solve / FFTW pair |\n"
-      "|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "|---|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto ord = [](double o) { return std::isnan(o) ? std::string("") : fmt::format("{:.2f}", o); };
   for (const auto& r : rows)
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} "
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} "
                      "| {} | {} | {} | {:.3f} | {:.3f} | {} |\n",
-                     r.solver, r.disk, r.kernel, r.sampling, r.accel, r.n, r.grid, r.h, r.err.phi_l2, r.err.phi_max,
+                     r.solver, r.disk, r.kernel, r.precision, r.sampling, r.accel, r.n, r.grid, r.h, r.err.phi_l2, r.err.phi_max,
                      r.err.g_p50, r.err.g_p90, r.err.g_p99, r.err.g_max, ord(r.order_phi), ord(r.order_g),
                      r.iterations, r.solve_seconds, r.accel_seconds,
                      r.fftw_pair_seconds > 0 ? fmt::format("{:.2f}", r.solve_seconds / r.fftw_pair_seconds) : "");
@@ -299,7 +308,7 @@ nlohmann::json to_json(const std::vector<AccuracyRow>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : rows)
     out.push_back({{"solver", r.solver}, {"grid", r.grid}, {"iterations", r.iterations},
-                   {"disk", r.disk}, {"kernel", r.kernel}, {"sampling", r.sampling}, {"accel", r.accel},
+                   {"disk", r.disk}, {"kernel", r.kernel}, {"precision", r.precision}, {"sampling", r.sampling}, {"accel", r.accel},
                    {"n", r.n}, {"h", r.h}, {"phi_l2", num(r.err.phi_l2)}, {"phi_max", num(r.err.phi_max)},
                    {"g_p50", num(r.err.g_p50)}, {"g_p90", num(r.err.g_p90)}, {"g_p99", num(r.err.g_p99)},
                    {"g_max", num(r.err.g_max)}, {"force_cells", r.err.force_cells},

@@ -22,7 +22,7 @@ namespace diskgrav {
 namespace {
 
 struct PotentialArgs {
-  std::string input, output, sample, kernel = "lattice", accel = "fd", planner = "measure";
+  std::string input, output, sample, kernel = "lattice", accel = "fd", planner = "measure", precision = "double";
   double softening = 0;
   int threads = 0;
   bool verbose = false;
@@ -89,9 +89,10 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
   options.accel = parse_accel(args.accel);
   options.planner = parse_planner(args.planner);
   options.threads = args.threads;
-  require_memory(CartesianSolver::memory_bytes(grid, options) + grid.cells() * sizeof(double),
+  options.precision = parse_precision(args.precision);
+  require_memory(cartesian_memory_bytes(grid, options) + grid.cells() * sizeof(double),
                  fmt::format("Cartesian grid {} x {} (with the density read from {})", grid.nx, grid.ny, args.input));
-  auto solver = std::make_unique<CartesianSolver>(grid, options);
+  auto solver = make_cartesian_solver(grid, options);
   Backend b;
   b.setup_seconds = solver->setup_seconds();
   b.padded_nx = 2 * grid.nx;
@@ -110,6 +111,7 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
     f.attribute("kernel", std::string(kernel_name(options.kernel.kind)));
     f.attribute("softening", options.kernel.softening);
     f.attribute("accel", std::string(accel_method_name(options.accel)));
+    f.attribute("precision", std::string(precision_name(options.precision)));
   };
   b.solver = std::move(solver);
   return b;
@@ -208,8 +210,11 @@ void run_potential(const PotentialArgs& args) {
         times.push_back(solver.solve().seconds);
       }
       std::sort(times.begin(), times.end());
-      const double pair = time_fftw_pair(static_cast<int>(backend.padded_nx), static_cast<int>(backend.padded_ny),
-                                         parse_planner(args.planner), args.threads);
+      const int px = static_cast<int>(backend.padded_nx), py = static_cast<int>(backend.padded_ny);
+      const Planner planner = parse_planner(args.planner);
+      const double pair = parse_precision(args.precision) == Precision::single_precision
+                              ? time_fftw_pair<float>(px, py, planner, args.threads)
+                              : time_fftw_pair<double>(px, py, planner, args.threads);
       fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, median "
                  "of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny, pair,
                  times[2] / pair);
@@ -272,6 +277,8 @@ void add_potential_command(CLI::App& app) {
   cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")
       ->capture_default_str()->group(cart);
   cmd->add_option("--accel", args->accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
+      ->capture_default_str()->group(cart);
+  cmd->add_option("--precision", args->precision, "transforms in double (fftw) or single (fftwf) precision")
       ->capture_default_str()->group(cart);
   auto* cyl = "Cylindrical grids";
   cmd->add_option("--nz", args->nz, "cells above the plane (default: zmax / hr)")->group(cyl);

@@ -5,8 +5,10 @@
 // row and column passes so that the known-zero half of the rows is never transformed and the column
 // transforms, the multiply and the inverse column transforms run block by block in cache.
 #pragma once
+#include <memory>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "diskgrav/fftw.hpp"
@@ -22,6 +24,11 @@ enum class AccelMethod {
 AccelMethod parse_accel(std::string_view name);  // "fd", "kernel"
 std::string_view accel_method_name(AccelMethod m);
 
+// Precision of the transforms and the kernel spectrum (Phi and g are returned as double either way).
+enum class Precision { double_precision, single_precision };
+Precision parse_precision(std::string_view name);  // "double", "single"
+std::string_view precision_name(Precision p);
+
 struct CartesianOptions {
   KernelSpec kernel;
   // Differences of Phi are second order; force kernels only first order (they miss the force of the
@@ -29,13 +36,21 @@ struct CartesianOptions {
   AccelMethod accel = AccelMethod::finite_difference;
   int threads = 0;                     // 0: all cores
   Planner planner = Planner::measure;  // FFTW planner for the solve's plans
+  // Chooses the solver type in make_cartesian_solver(); BasicCartesianSolver<Real> requires the
+  // precision of its Real.
+  Precision precision = Precision::double_precision;
 };
 
-class CartesianSolver final : public GravitySolver {
+// Real = double (fftw) or float (fftwf: half the memory and bandwidth, errors near 1e-7).
+template <class Real>
+class BasicCartesianSolver final : public GravitySolver {
  public:
-  // Plans the transforms and computes the kernel spectra once. Throws InputError for an invalid grid
-  // or when the buffers would not fit in the available memory (said before allocating).
-  CartesianSolver(const CartesianGrid& grid, const CartesianOptions& options);
+  static constexpr Precision precision =
+      std::is_same_v<Real, float> ? Precision::single_precision : Precision::double_precision;
+  // Plans the transforms and computes the kernel spectra once. Throws InputError for an invalid grid,
+  // a precision other than Real's, or when the buffers would not fit in the available memory (said
+  // before allocating).
+  BasicCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options);
 
   // Bytes the solver will hold for this grid and options (checked against available memory).
   static std::size_t memory_bytes(const CartesianGrid& grid, const CartesianOptions& options);
@@ -44,7 +59,7 @@ class CartesianSolver final : public GravitySolver {
   const CartesianOptions& settings() const { return options_; }
   // Seconds spent planning and computing kernel spectra in the constructor, and those two phases
   // ("plans", "kernel-spectrum") on their own.
-  double setup_seconds() const { return setup_report_.seconds; }
+  double setup_seconds() const override { return setup_report_.seconds; }
   const SolveReport& setup_report() const { return setup_report_; }
 
   std::string_view name() const override { return "cartesian"; }
@@ -80,10 +95,10 @@ class CartesianSolver final : public GravitySolver {
   // column transforms (when asked), multiply(ky, kx, z) of each value z in place, inverse column
   // transforms, the block written to out.
   template <class Multiply>
-  void column_pass(bool transform_forward, double* out, Multiply multiply) const;
-  void potential_columns(double* out) const;
-  void force_columns(int component, double* out) const;
-  void extract(const double* from, std::vector<double>& to, bool& finite) const;
+  void column_pass(bool transform_forward, Real* out, Multiply multiply) const;
+  void potential_columns(Real* out) const;
+  void force_columns(int component, Real* out) const;
+  void extract(const Real* from, std::vector<double>& to, bool& finite) const;
   void differentiate_phi();
 
   CartesianGrid grid_;
@@ -91,20 +106,32 @@ class CartesianSolver final : public GravitySolver {
   int threads_ = 1;
   std::size_t stride_ = 0;   // doubles per padded row: 2 (nx + 1)
   std::size_t padded_rows_ = 0;  // 2 ny
-  FftwBuffer work_;          // padded charges, then their spectrum (kept for force kernels)
-  FftwBuffer product_;       // spectrum times a kernel, transformed back (kernel accel only)
-  FftwBuffer potential_spectrum_;  // (ny + 1) x (nx + 1) reals: REDFT00 of the even kernel
-  FftwBuffer force_spectrum_x_;    // (ny + 1) x (nx - 1): REDFT00 (y) x RODFT00 (x) of D_x
-  FftwBuffer force_spectrum_y_;    // (ny - 1) x (nx + 1): RODFT00 (y) x REDFT00 (x) of D_y
-  FftwPlan rows_forward_, rows_backward_;  // r2c / c2r of the ny rows that carry data (pruned)
-  FftwPlan columns_forward_, columns_backward_;  // c2c of a block of block_ columns, length 2ny
-  FftwPlan tail_forward_, tail_backward_;        // the same for the last, narrower block
+  using Buffer = BasicFftwBuffer<Real>;
+  using Plan = BasicFftwPlan<Real>;
+  using Complex = typename FftwApi<Real>::complex;
+  Buffer work_;                // padded charges, then their spectrum (kept for force kernels)
+  Buffer product_;             // spectrum times a kernel, transformed back (kernel accel only)
+  Buffer potential_spectrum_;  // (ny + 1) x (nx + 1) reals: REDFT00 of the even kernel
+  Buffer force_spectrum_x_;    // (ny + 1) x (nx - 1): REDFT00 (y) x RODFT00 (x) of D_x
+  Buffer force_spectrum_y_;    // (ny - 1) x (nx + 1): RODFT00 (y) x REDFT00 (x) of D_y
+  Plan rows_forward_, rows_backward_;        // r2c / c2r of the ny rows that carry data (pruned)
+  Plan columns_forward_, columns_backward_;  // c2c of a block of block_ columns, length 2ny
+  Plan tail_forward_, tail_backward_;        // the same for the last, narrower block
   std::size_t block_ = 0;
-  FftwBuffer scratch_;  // one contiguous block of columns per thread
+  Buffer scratch_;  // one contiguous block of columns per thread
   std::vector<double> phi_, gx_, gy_;
   double mass_ = 0;
   bool solved_ = false;
   SolveReport report_, accel_report_, setup_report_;
 };
+
+using CartesianSolver = BasicCartesianSolver<double>;
+using CartesianSolverSingle = BasicCartesianSolver<float>;
+extern template class BasicCartesianSolver<double>;
+extern template class BasicCartesianSolver<float>;
+
+// The solver of options.precision behind the common interface, and the bytes it will hold.
+std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, const CartesianOptions& options);
+std::size_t cartesian_memory_bytes(const CartesianGrid& grid, const CartesianOptions& options);
 
 }  // namespace diskgrav

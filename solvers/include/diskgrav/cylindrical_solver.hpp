@@ -88,7 +88,7 @@ class CylindricalSolver final : public GravitySolver {
   const CylinderDomain& domain() const { return domain_; }
   // The options given at construction; control() holds the current solve control.
   const CylindricalOptions& settings() const { return options_; }
-  double setup_seconds() const { return setup_seconds_; }
+  double setup_seconds() const override { return setup_seconds_; }
 
   // ---- Harmonics m = 0 .. nphi/2, for the studies of omega and warm starts. ----
   int harmonic_count() const;

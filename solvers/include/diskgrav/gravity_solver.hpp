@@ -30,6 +30,8 @@ class GravitySolver {
   virtual std::string options() const = 0;
   // Which sampling of sigma the solver's discretisation is built for.
   virtual Sampling sampling() const = 0;
+  // Wall seconds of the construction: plans, kernel spectra or line factorisations (not solves).
+  virtual double setup_seconds() const = 0;
 
   // ---- The solver's cells, in the solver's own array layout. ----
   virtual std::size_t cell_count() const = 0;

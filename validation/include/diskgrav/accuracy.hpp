@@ -60,11 +60,13 @@ struct AccuracyConfig {
   double softening = 0.02;  // for the `softened` kernel
   int threads = 0;
   Planner planner = Planner::measure;
+  std::vector<Precision> precisions{Precision::double_precision};  // Cartesian transforms
 };
 
 struct AccuracyRow {
   std::string solver;                     // "cartesian" or "cylindrical"
   std::string disk, kernel, sampling, accel;  // kernel: Cartesian kernel, or cylindrical "method oORDER"
+  std::string precision = "double";           // of the transforms (Cartesian: double or single)
   int n = 0;                              // Cartesian n; cylindrical rows: the matched n
   std::string grid;                       // "256x256" or "nr x nphi x nz"
   long iterations = 0;                    // cylindrical SOR sweeps over all harmonics
@@ -72,7 +74,7 @@ struct AccuracyRow {
   ErrorStats err;
   double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
   double solve_seconds = 0, accel_seconds = 0, setup_seconds = 0;  // Cartesian solve: median of 7 (3 beyond 0.1 s)
-  double fftw_pair_seconds = 0;  // bare r2c + c2r pair on the padded grid, same process
+  double fftw_pair_seconds = 0;  // bare r2c + c2r pair on the padded grid, same process and precision
   double mass_outside = 0;       // fraction of the disk's mass the grid misses
 };
 
