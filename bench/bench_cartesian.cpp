@@ -1,5 +1,5 @@
 // Cartesian backend: the solve per kernel beside the bare FFTW r2c + c2r pair on the same padded grid,
-// in one run, so their ratio is free of machine speed; the setup (plans from wisdom, kernel spectrum),
+// in one run (single precision beside the single-precision pair, BM_FftwPairSingle), so their ratio is free of machine speed; the setup (plans from wisdom, kernel spectrum),
 // the deposit and the interpolation on their own. Benchmarks are templated on the concrete solver
 // type: no virtual call in the timed loop. Sizes n = 128 .. 2048 by default, up to 16384 with
 // --max-n=N (each size best in its own process: --benchmark_filter='/16384$').
@@ -18,16 +18,17 @@ using namespace diskgrav::bench;
 
 // One in-place r2c + c2r pair of the padded 2n x 2n grid with the solver's planner and threads: the
 // reference every solve is divided by (DESIGN.md "Performance conventions").
+template <class Real>
 void BM_FftwPair(benchmark::State& state) {
   const PeakMemory memory;
   const int n = static_cast<int>(state.range(0)), N = 2 * n;
-  FftwBuffer buf(static_cast<std::size_t>(N) * 2 * (N / 2 + 1));
-  FftwPlan r2c, c2r;
+  BasicFftwBuffer<Real> buf(static_cast<std::size_t>(N) * 2 * (N / 2 + 1));
+  BasicFftwPlan<Real> r2c, c2r;
   {
     Fftw::PlannerLock lock(0);
     const unsigned flags = planner_flags(planner());
-    r2c = FftwPlan(fftw_plan_dft_r2c_2d(N, N, buf.data(), buf.complex(), flags));
-    c2r = FftwPlan(fftw_plan_dft_c2r_2d(N, N, buf.complex(), buf.data(), flags));
+    r2c = BasicFftwPlan<Real>(FftwApi<Real>::plan_r2c_2d(N, N, buf.data(), buf.complex(), flags));
+    c2r = BasicFftwPlan<Real>(FftwApi<Real>::plan_c2r_2d(N, N, buf.complex(), buf.data(), flags));
   }
   Fftw::save_wisdom(planner());
   for (auto _ : state) {
@@ -36,7 +37,7 @@ void BM_FftwPair(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), 
-               "fftw r2c+c2r " + std::to_string(N) + "^2 planner=" + std::string(planner_name(planner())));
+               std::string(FftwApi<Real>::name) + " r2c+c2r " + std::to_string(N) + "^2 planner=" + std::string(planner_name(planner())));
 }
 
 template <class Solver>
@@ -45,6 +46,7 @@ Solver make_cartesian(int n, KernelKind kind) {
   o.kernel = {kind, kind == KernelKind::softened ? 0.02 : 0.0};
   o.accel = AccelMethod::finite_difference;  // the potential alone is the timed solve
   o.planner = planner();
+  o.precision = Solver::precision;
   return Solver(CartesianGrid::square(n, workload_disk().extent()), o);
 }
 
@@ -92,10 +94,13 @@ void register_benchmarks() {
     b->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   using S = CartesianSolver;
-  sizes(benchmark::RegisterBenchmark("BM_FftwPair", BM_FftwPair));
+  using F = CartesianSolverSingle;
+  sizes(benchmark::RegisterBenchmark("BM_FftwPair", BM_FftwPair<double>));
+  sizes(benchmark::RegisterBenchmark("BM_FftwPairSingle", BM_FftwPair<float>));
   sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/paper", BM_CartesianSolve<S, KernelKind::paper>));
   sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/lattice", BM_CartesianSolve<S, KernelKind::lattice>));
   sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/integrated", BM_CartesianSolve<S, KernelKind::integrated>));
+  sizes(benchmark::RegisterBenchmark("BM_CartesianSolve/lattice-single", BM_CartesianSolve<F, KernelKind::lattice>));
   sizes(benchmark::RegisterBenchmark("BM_CartesianSetup/lattice", BM_CartesianSetup<S, KernelKind::lattice>));
   sizes(benchmark::RegisterBenchmark("BM_Deposit/cartesian", BM_Deposit<S>));
   sizes(benchmark::RegisterBenchmark("BM_Interpolate/cartesian", BM_Interpolate<S>));
