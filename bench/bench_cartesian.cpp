@@ -56,7 +56,6 @@ void BM_CartesianSolve(benchmark::State& state) {
   const PeakMemory memory;
   const int n = static_cast<int>(state.range(0));
   Solver solver = make_cartesian<Solver>(n, Kind);
-  solver.load_profile(workload_disk());
   PhaseCounters phases;
   for (auto _ : state) {
     state.PauseTiming();
@@ -65,6 +64,9 @@ void BM_CartesianSolve(benchmark::State& state) {
     phases.add(solver.solve());
   }
   phases.set(state);
+  // Construction (planning with this run's planner and wisdom, then the kernel spectrum), once.
+  state.counters["plans_seconds"] = solver.setup_report().phase_seconds("plans");
+  state.counters["kernel_spectrum_seconds"] = solver.setup_report().phase_seconds("kernel-spectrum");
   set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), solver.options());
 }
 

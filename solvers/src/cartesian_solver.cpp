@@ -117,8 +117,10 @@ void BasicCartesianSolver<Real>::plan_transforms() {
   const int ncols = nx + 1;  // complex columns of the half-complex spectrum
   // FFTW's buffered algorithms allocate their buffers at every execution; the solve must not.
   const unsigned flags = planner_flags(options_.planner) | FFTW_NO_BUFFERING;
-  // About 512 KiB of columns per block.
-  block_ = std::clamp<std::size_t>(512 * 1024 / (16 * n_col), 1, 16);
+  // About 512 KiB of columns per block, but at least one 64-byte cache line of each row: narrower
+  // blocks (large grids) would fetch whole lines from memory and use part of them.
+  const std::size_t per_line = 64 / (2 * sizeof(Real));
+  block_ = std::clamp<std::size_t>(512 * 1024 / (2 * sizeof(Real) * n_col), per_line, 16);
   const int width = static_cast<int>(std::min<std::size_t>(block_, ncols));
   const int tail = static_cast<int>(ncols % block_);
   using Api = FftwApi<Real>;
