@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <thread>
+#include <sys/mman.h>
 #include <unistd.h>
 #include <vector>
 
@@ -58,11 +60,25 @@ unsigned planner_flags(Planner p) {
   return FFTW_ESTIMATE;
 }
 
+// Large buffers ask for transparent huge pages (Linux, THP in "madvise" mode as on Debian): the
+// column pass and the strided row plans walk a padded grid at a stride of one row, 16 (nx + 1) bytes,
+// so with 4 KiB pages nearly every access of a large grid misses the TLB; a 2 MiB page holds 8 rows
+// even at 16384^2. The advice is given before the zero fill, which then faults in whole huge pages.
+namespace {
+void advise_huge_pages(void* p, std::size_t bytes) {
+  constexpr std::uintptr_t huge = 2u << 20;
+  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t begin = (a + huge - 1) & ~(huge - 1), end = (a + bytes) & ~(huge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only
+}
+}  // namespace
+
 template <class Real>
 BasicFftwBuffer<Real>::BasicFftwBuffer(std::size_t count)
     : data_(static_cast<Real*>(FftwApi<Real>::malloc(sizeof(Real) * std::max<std::size_t>(count, 1)))),
       size_(count) {
   if (!data_) throw InputError("out of memory allocating " + std::to_string(count * sizeof(Real)) + " bytes");
+  if (count * sizeof(Real) >= (8u << 20)) advise_huge_pages(data_.get(), count * sizeof(Real));
   std::fill_n(data_.get(), count, Real(0));
 }
 template class BasicFftwBuffer<double>;
