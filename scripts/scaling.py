@@ -43,6 +43,10 @@ def main():
     ap.add_argument("--root", required=True)
     ap.add_argument("--sizes", default="1024,2048,4096,8192,16384")
     ap.add_argument("--planner", default="measure")
+    ap.add_argument("--estimate-from", type=int, default=16384,
+                    help="sizes from this n on plan with FFTW_ESTIMATE, solver and pair alike (FFTW_MEASURE of "
+                         "the 32768^2 pair would take far longer than the study)")
+    ap.add_argument("--precisions", default="double,single")
     ap.add_argument("--out", default=None)
     ap.add_argument("--skip-scipy", action="store_true")
     a = ap.parse_args()
@@ -52,14 +56,17 @@ def main():
     runs, context = [], {}
     for n in sizes:
         reps = 5 if n <= 4096 else 1  # a 16384^2 solve takes tens of seconds: one timed solve
+        planner = "estimate" if n >= a.estimate_from else a.planner
         for precision, pair_name, solve_name in (("double", "BM_FftwPair", "BM_CartesianSolve/lattice"),
                                                  ("single", "BM_FftwPairSingle", "BM_CartesianSolve/lattice-single")):
-            pair_s, pair, context = bench(a.build, pair_name, n, a.planner, reps)
-            solve_s, solve, _ = bench(a.build, solve_name, n, a.planner, reps)
+            if precision not in a.precisions.split(","):
+                continue
+            pair_s, pair, context = bench(a.build, pair_name, n, planner, reps)
+            solve_s, solve, _ = bench(a.build, solve_name, n, planner, reps)
             row = {"solver": "cartesian (lattice kernel)", "precision": precision, "n": n,
                    "threads": int(solve["threads"]), "ranks": 1, "seconds": solve_s,
                    "fftw_pair_seconds": pair_s, "peak_rss_bytes": int(solve["peak_rss_bytes"]),
-                   "fftw_pair_peak_rss_bytes": int(pair["peak_rss_bytes"]), "planner": a.planner,
+                   "fftw_pair_peak_rss_bytes": int(pair["peak_rss_bytes"]), "planner": planner,
                    "plans_seconds": solve.get("plans_seconds"),
                    "kernel_spectrum_seconds": solve.get("kernel_spectrum_seconds"),
                    "phases": {k[:-8]: v for k, v in solve.items() if k.endswith("_seconds") and
@@ -79,7 +86,8 @@ def main():
     machine = {k[len("diskgrav_"):]: v for k, v in context.items() if k.startswith("diskgrav_")}
     machine.update({"num_cpus": context.get("num_cpus"), "mhz_per_cpu": context.get("mhz_per_cpu"),
                     "caches": context.get("caches"), "python": platform.python_version()})
-    doc = {"machine": machine, "command": "scripts/scaling --sizes " + a.sizes, "runs": runs + PAPER_ROWS}
+    command = f"scripts/scaling --sizes {a.sizes} --precisions {a.precisions} --estimate-from {a.estimate_from}"
+    doc = {"machine": machine, "command": command, "runs": runs + PAPER_ROWS}
     tmp = os.path.join(out, ".scaling.json.tmp")
     with open(tmp, "w") as f:
         json.dump(doc, f, indent=1)
