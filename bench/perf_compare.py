@@ -64,7 +64,9 @@ class Benchmark:
 @dataclass
 class PerfSet:
     repetitions: int
+    min_time: float | None
     random_interleaving: bool
+    time: str
     env: dict[str, str]
     alpha: float
     min_effect: float
@@ -72,6 +74,9 @@ class PerfSet:
 
     def executables(self):
         return list(dict.fromkeys(b.executable for b in self.benchmarks))
+
+    def executable_of(self, name):
+        return next(b.executable for b in self.benchmarks if b.name == name)
 
     def of(self, executable):
         return [b for b in self.benchmarks if b.executable == executable]
@@ -89,11 +94,14 @@ def load_perf_set(path):
         run, rule = doc["run"], doc["rule"]
         benchmarks = [Benchmark(b["executable"], b["name"], b.get("reference"), list(b.get("exact", [])))
                       for b in doc["benchmark"]]
-        s = PerfSet(int(run["repetitions"]), bool(run.get("random_interleaving", True)),
+        s = PerfSet(int(run["repetitions"]), float(run["min_time"]) if "min_time" in run else None,
+                    bool(run.get("random_interleaving", True)), str(rule.get("time", "real_time")),
                     {k: str(v) for k, v in run.get("env", {}).items()},
                     float(rule["alpha"]), float(rule["min_effect"]), benchmarks)
     except (KeyError, TypeError, ValueError) as e:
         raise BadInput(f"perf set {path}: missing or invalid entry {e}")
+    if s.time not in ("real_time", "cpu_time"):
+        raise BadInput(f"perf set {path}: rule.time must be real_time or cpu_time, not {s.time}")
     names = [b.name for b in benchmarks]
     for b in benchmarks:
         if b.reference is not None and b.reference not in names:
@@ -133,7 +141,7 @@ def read_json(path):
 
 @dataclass
 class Samples:
-    """The repetitions of one benchmark: real time in seconds and the user counters."""
+    """The repetitions of one benchmark: the perf set's time (real or CPU) in seconds, and the entries."""
     seconds: list[float]
     entries: list[dict]
 
@@ -158,9 +166,9 @@ def repetitions(report, docs, perf_set, where):
                            f"{report.UTEST_OPTIMAL_REPETITIONS}")
         entries.sort(key=lambda e: e.get("repetition_index", 0))
         try:
-            seconds = [report.get_timedelta_field_as_seconds(e, "real_time") for e in entries]
+            seconds = [report.get_timedelta_field_as_seconds(e, perf_set.time) for e in entries]
         except (KeyError, TypeError):
-            raise BadInput(f"{where}: {b.name}: a repetition without real_time or with an unknown time_unit")
+            raise BadInput(f"{where}: {b.name}: a repetition without {perf_set.time} or with an unknown time_unit")
         if not all(s > 0 for s in seconds):
             raise BadInput(f"{where}: {b.name}: a repetition with a non-positive time")
         out[b.name] = Samples(seconds, entries)
@@ -168,16 +176,23 @@ def repetitions(report, docs, perf_set, where):
 
 
 def ratios(samples, perf_set):
-    """{timed benchmark: [each repetition's time / median time of its reference in the same run]}.
+    """{timed benchmark: [ratio of each repetition to its reference]}.
 
-    Repetitions are randomly interleaved, so repetition i of a solver and repetition i of its reference
-    ran at unrelated moments: pairing them by index would only add the reference's noise to every
-    ratio. The reference's median over the run is a robust measure of this machine's speed today."""
+    Google Benchmark's random interleaving shuffles all repetitions of all benchmarks of a process
+    together, so the k-th repetition of every benchmark ran near the same moment (k / repetitions of
+    the way through): repetition k of a solver is divided by repetition k of its reference, and a slow
+    phase of the shared machine cancels. A reference from another executable (another process, another
+    time) has no such partner; each repetition is then divided by the reference's median."""
     out = {}
     for b in perf_set.benchmarks:
-        if b.reference is not None:
-            scale = statistics.median(samples[b.reference].seconds)
-            out[b.name] = [t / scale for t in samples[b.name].seconds]
+        if b.reference is None:
+            continue
+        mine, ref = samples[b.name].seconds, samples[b.reference].seconds
+        if perf_set.executable_of(b.reference) == b.executable and len(mine) == len(ref):
+            out[b.name] = [t / r for t, r in zip(mine, ref)]
+        else:
+            scale = statistics.median(ref)
+            out[b.name] = [t / scale for t in mine]
     return out
 
 
@@ -346,6 +361,7 @@ def run_executable(build, exe, perf_set, out):
     raw = out / f".{exe}.raw.json"
     log = out / f"{exe}.log"
     cmd = [str(path), f"--benchmark_filter={regex}", f"--benchmark_repetitions={perf_set.repetitions}",
+           *([f"--benchmark_min_time={perf_set.min_time}"] if perf_set.min_time else []),
            f"--benchmark_enable_random_interleaving={'true' if perf_set.random_interleaving else 'false'}",
            f"--benchmark_out={raw}", "--benchmark_out_format=json"]
     with open(log, "w") as f:
