@@ -17,7 +17,6 @@ that failed (one line on stderr).
 import argparse
 import json
 import os
-import platform
 import re
 import statistics
 import subprocess
@@ -63,8 +62,7 @@ class Benchmark:
 
 @dataclass
 class PerfSet:
-    repetitions: int
-    min_time: float | None
+    runs: dict[str, dict]  # per executable: repetitions, min_time (None: Google Benchmark's default)
     random_interleaving: bool
     time: str
     env: dict[str, str]
@@ -94,8 +92,13 @@ def load_perf_set(path):
         run, rule = doc["run"], doc["rule"]
         benchmarks = [Benchmark(b["executable"], b["name"], b.get("reference"), list(b.get("exact", [])))
                       for b in doc["benchmark"]]
-        s = PerfSet(int(run["repetitions"]), float(run["min_time"]) if "min_time" in run else None,
-                    bool(run.get("random_interleaving", True)), str(rule.get("time", "real_time")),
+        exes = list(dict.fromkeys(b.executable for b in benchmarks))
+        runs = {}
+        for exe in exes:
+            own = {**run, **run.get(exe, {})}  # [run.<executable>] overrides [run]
+            runs[exe] = {"repetitions": int(own["repetitions"]),
+                         "min_time": float(own["min_time"]) if "min_time" in own else None}
+        s = PerfSet(runs, bool(run.get("random_interleaving", True)), str(rule.get("time", "real_time")),
                     {k: str(v) for k, v in run.get("env", {}).items()},
                     float(rule["alpha"]), float(rule["min_effect"]), benchmarks)
     except (KeyError, TypeError, ValueError) as e:
@@ -288,46 +291,13 @@ def load_dir(directory, perf_set):
 def describe(docs):
     """Where a set of results came from, for the table's header line."""
     doc = next(iter(docs.values()))
-    p = doc.get("context", {}).get("diskgrav", {})
-    return (f"{p.get('timestamp_utc', doc.get('context', {}).get('date', '?'))}, "
-            f"commit {str(p.get('git_commit', '?'))[:12]}, {p.get('cpu_model', '?')}")
+    c = doc.get("context", {})
+    return (f"{c.get('diskgrav_timestamp_utc', c.get('date', '?'))}, commit {str(c.get('diskgrav_git_commit', '?'))[:12]}, "
+            f"{c.get('diskgrav_cpu_model', '?')}")
 
 
 # ---------------------------------------------------------------------------------------------------
 # Running the perf set, with provenance
-
-
-def build_info(build):
-    """git commit, build type, flags and compiler of the build, from the file the build generated
-    (cmake/write_build_info.cmake), so they are those of the binaries that ran."""
-    text = ""
-    try:
-        text = (Path(build) / "generated" / "build_info.cpp").read_text()
-    except OSError:
-        pass
-    info = dict(re.findall(r'const char\* (\w+)\(\) \{ return "(.*)"; \}', text))
-    return {k: info.get(k, "unknown") for k in ("git_commit", "build_type", "cxx_flags", "compiler")}
-
-
-def fftw_version():
-    """The version string of the FFTW library that is loaded (libfftw3's own `const char fftw_version[]`)."""
-    import ctypes  # noqa: PLC0415
-    try:
-        first = ctypes.c_char.in_dll(ctypes.CDLL("libfftw3.so.3"), "fftw_version")
-        return ctypes.string_at(ctypes.addressof(first)).decode()
-    except (OSError, ValueError, AttributeError):
-        return "unknown"
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name") and ":" in line:
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def write_atomically(path, text):
@@ -345,12 +315,18 @@ def write_atomically(path, text):
         raise
 
 
+def ere_escape(text):
+    """text as a literal in a POSIX extended regular expression (--benchmark_filter), where escaping
+    an ordinary character such as '-' (Python's re.escape) is undefined."""
+    return re.sub(r"([.\[\]()*+?{}|^$\\])", r"\\\1", text)
+
+
 def run_executable(build, exe, perf_set, out):
     path = Path(build) / "bench" / exe
     if not os.access(path, os.X_OK):
         raise BadInput(f"no benchmark executable {path} (build with -DDISKGRAV_BENCH=ON)")
     names = [b.name for b in perf_set.of(exe)]
-    regex = "^(" + "|".join(re.escape(n) for n in names) + ")(" + "|".join(NAME_SUFFIXES) + ")?$"
+    regex = "^(" + "|".join(ere_escape(n) for n in names) + ")(" + "|".join(NAME_SUFFIXES) + ")?$"
     env = {**os.environ, **perf_set.env, "DISKGRAV_WISDOM": str(out / "perf-check.wisdom")}
     listed = subprocess.run([path, f"--benchmark_filter={regex}", "--benchmark_list_tests"],
                             env=env, capture_output=True, text=True)
@@ -360,8 +336,9 @@ def run_executable(build, exe, perf_set, out):
         raise BadInput(f"{exe} has no benchmark {', '.join(missing) or '(listing failed)'}")
     raw = out / f".{exe}.raw.json"
     log = out / f"{exe}.log"
-    cmd = [str(path), f"--benchmark_filter={regex}", f"--benchmark_repetitions={perf_set.repetitions}",
-           *([f"--benchmark_min_time={perf_set.min_time}"] if perf_set.min_time else []),
+    reps, min_time = perf_set.runs[exe]["repetitions"], perf_set.runs[exe]["min_time"]
+    cmd = [str(path), f"--benchmark_filter={regex}", f"--benchmark_repetitions={reps}",
+           *([f"--benchmark_min_time={min_time}"] if min_time else []),
            f"--benchmark_enable_random_interleaving={'true' if perf_set.random_interleaving else 'false'}",
            f"--benchmark_out={raw}", "--benchmark_out_format=json"]
     with open(log, "w") as f:
@@ -373,14 +350,14 @@ def run_executable(build, exe, perf_set, out):
                if isinstance(e, dict) and e.get("run_type", "iteration") == "iteration"}
     if threads - {1, 1.0, None}:
         raise BadInput(f"{exe} ran on {sorted(threads)} threads; the perf set must run on one")
-    doc["context"]["diskgrav"] = {
-        **build_info(build),
-        "fftw_version": fftw_version(),
-        "cpu_model": cpu_model(),
-        "hostname": platform.node(),
-        "timestamp_utc": doc["context"].get("date", ""),
-        "threads": 1,
-        "ranks": 1,
+    # Provenance (DESIGN.md "Files"): the executables write it into the context (bench_support.cpp);
+    # a run without it, or of a non-Release build, is no baseline and no fair comparison.
+    context = doc.get("context", {})
+    if "diskgrav_git_commit" not in context:
+        raise BadInput(f"{exe} wrote no diskgrav_* provenance into its JSON context")
+    if context.get("diskgrav_build_type") != "Release":
+        raise BadInput(f"{exe} is a {context.get('diskgrav_build_type')} build; perf-check times Release builds only")
+    context["perf_check"] = {
         "env": perf_set.env,
         "command": " ".join(cmd[:1] + [c for c in cmd[1:] if not c.startswith("--benchmark_out=")]),
     }
@@ -391,11 +368,10 @@ def run_executable(build, exe, perf_set, out):
 def cmd_run(args, perf_set):
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if build_info(args.build)["build_type"] != "Release":
-        raise BadInput(f"{args.build} is not a Release build; timings of other builds mean nothing here")
     for exe in perf_set.executables():
         n = len(perf_set.of(exe))
-        print(f"perf-check: {exe}: {n} benchmarks x {perf_set.repetitions} interleaved repetitions", flush=True)
+        print(f"perf-check: {exe}: {n} benchmarks x {perf_set.runs[exe]['repetitions']} interleaved repetitions",
+              flush=True)
         run_executable(args.build, exe, perf_set, out)
     return 0
 
