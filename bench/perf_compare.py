@@ -238,8 +238,9 @@ def compare(report, perf_set, base_docs, cur_docs):
     rows, regressions = [], []
     for b in perf_set.benchmarks:
         if b.reference is None:
-            rows.append(Row(b.name + " (reference)", f"{1e3 * statistics.median(base[b.name].seconds):.3g} ms",
-                            f"{1e3 * statistics.median(cur[b.name].seconds):.3g} ms", verdict="machine speed"))
+            unit = "ms cpu" if perf_set.time == "cpu_time" else "ms"
+            rows.append(Row(b.name + " (reference)", f"{1e3 * statistics.median(base[b.name].seconds):.3g} {unit}",
+                            f"{1e3 * statistics.median(cur[b.name].seconds):.3g} {unit}", verdict="machine speed"))
         else:
             m_base, m_cur = statistics.median(base_r[b.name]), statistics.median(cur_r[b.name])
             effect = m_cur / m_base
