@@ -109,6 +109,9 @@ def load_perf_set(path):
     for b in benchmarks:
         if b.reference is not None and b.reference not in names:
             raise BadInput(f"perf set {path}: {b.name} refers to {b.reference}, which is not in the set")
+        if b.reference is not None and s.executable_of(b.reference) != b.executable:
+            # Another process ran at another time: no repetition of it ran beside this one's.
+            raise BadInput(f"perf set {path}: {b.name} and its reference {b.reference} must be in one executable")
     if len(set(names)) != len(names):
         raise BadInput(f"perf set {path}: a benchmark is listed twice")
     return s
@@ -178,24 +181,22 @@ def repetitions(report, docs, perf_set, where):
     return out
 
 
-def ratios(samples, perf_set):
+def ratios(samples, perf_set, where):
     """{timed benchmark: [ratio of each repetition to its reference]}.
 
     Google Benchmark's random interleaving shuffles all repetitions of all benchmarks of a process
     together, so the k-th repetition of every benchmark ran near the same moment (k / repetitions of
     the way through): repetition k of a solver is divided by repetition k of its reference, and a slow
-    phase of the shared machine cancels. A reference from another executable (another process, another
-    time) has no such partner; each repetition is then divided by the reference's median."""
+    phase of the shared machine cancels. (Dividing by the reference's median instead let one load
+    change in mid-run move a ratio by a third: docs/perf-check.md.)"""
     out = {}
     for b in perf_set.benchmarks:
         if b.reference is None:
             continue
         mine, ref = samples[b.name].seconds, samples[b.reference].seconds
-        if perf_set.executable_of(b.reference) == b.executable and len(mine) == len(ref):
-            out[b.name] = [t / r for t, r in zip(mine, ref)]
-        else:
-            scale = statistics.median(ref)
-            out[b.name] = [t / scale for t in mine]
+        if len(mine) != len(ref):
+            raise BadInput(f"{where}: {b.name} has {len(mine)} repetitions, its reference {b.reference} {len(ref)}")
+        out[b.name] = [t / r for t, r in zip(mine, ref)]
     return out
 
 
@@ -233,14 +234,17 @@ def compare(report, perf_set, base_docs, cur_docs):
     """(rows of the table, one message per regression)."""
     base = repetitions(report, base_docs, perf_set, "baseline")
     cur = repetitions(report, cur_docs, perf_set, "current run")
-    base_r, cur_r = ratios(base, perf_set), ratios(cur, perf_set)
+    base_r, cur_r = ratios(base, perf_set, "baseline"), ratios(cur, perf_set, "current run")
     diff = {d["name"]: d for d in report.get_difference_report(as_gbench(base_r), as_gbench(cur_r), utest=True)}
     rows, regressions = [], []
     for b in perf_set.benchmarks:
         if b.reference is None:
             unit = "ms cpu" if perf_set.time == "cpu_time" else "ms"
-            rows.append(Row(b.name + " (reference)", f"{1e3 * statistics.median(base[b.name].seconds):.3g} {unit}",
-                            f"{1e3 * statistics.median(cur[b.name].seconds):.3g} {unit}", verdict="machine speed"))
+            is_reference = any(o.reference == b.name for o in perf_set.benchmarks)
+            rows.append(Row(b.name + (" (reference)" if is_reference else " (time)"),
+                            f"{1e3 * statistics.median(base[b.name].seconds):.3g} {unit}",
+                            f"{1e3 * statistics.median(cur[b.name].seconds):.3g} {unit}",
+                            verdict="machine speed" if is_reference else "not judged"))
         else:
             m_base, m_cur = statistics.median(base_r[b.name]), statistics.median(cur_r[b.name])
             effect = m_cur / m_base

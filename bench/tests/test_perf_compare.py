@@ -11,6 +11,7 @@ import json
 import subprocess
 import sys
 import tempfile
+import tomllib
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -18,18 +19,14 @@ COMPARE = HERE.parent / "perf_compare.py"
 PERF_SET = HERE / "perf_set.toml"  # the recordings' own perf set, so editing the live one cannot break them
 RECORDED = HERE / "recorded"
 EXECUTABLES = sorted(p.stem for p in (RECORDED / "a").glob("*.json"))
-# The perf set's references (only reported) and deterministic counters, as recorded.
-REFERENCES = ("BM_FftwPair/",)
-COUNTED = {"BM_CylindricalSolve/sor-cold/64": "iterations"}
+SET = tomllib.loads(PERF_SET.read_text())["benchmark"]
+TIMED = [b["name"] for b in SET if "reference" in b]  # judged by their ratio to a reference
+REFERENCES = ("BM_FftwPair/",)  # what doctoring a solver's times leaves alone
+COUNTED = {b["name"]: c for b in SET for c in b.get("exact", [])}
 
 
 def recorded(run):
     return {exe: json.loads((RECORDED / run / f"{exe}.json").read_text()) for exe in EXECUTABLES}
-
-
-def timed_names(docs):
-    names = {e["run_name"].removesuffix("/real_time") for doc in docs.values() for e in doc["benchmarks"]}
-    return sorted(n for n in names if not n.startswith(REFERENCES))
 
 
 def scaled(docs, factor, only_timed=True):
@@ -68,9 +65,8 @@ def case_doctored_twice_as_fast_fails(tmp):
     r = compare(write(scaled(a, 0.5), tmp, "base"), write(b, tmp, "cur"))
     lines = r.stderr.strip().splitlines()
     check(r.returncode == 1, "exit status 1 (regression)", r)
-    names = timed_names(a)
-    check(len(lines) == len(names), f"one line per regressed benchmark ({len(names)})", r)
-    for name in names:
+    check(len(lines) == len(TIMED), f"one line per regressed benchmark ({len(TIMED)})", r)
+    for name in TIMED:
         line = next((x for x in lines if f" {name} " in x), "")
         check("regression" in line and line.count("x ") >= 2 and "baseline" in line,
               f"{name} named on a line with its current and baseline ratios", r)
@@ -82,7 +78,7 @@ def case_same_distribution_passes(tmp):
     for i, (base, cur) in enumerate(((a, b), (b, a))):
         r = compare(write(base, tmp, f"base{i}"), write(cur, tmp, f"cur{i}"))
         check(r.returncode == 0 and r.stderr == "", "exit 0, nothing on stderr", r)
-        for name in timed_names(a):
+        for name in TIMED + list(COUNTED):
             check(name in r.stdout, f"{name} in the table", r)
 
 
@@ -129,7 +125,7 @@ def case_bad_input_refused(tmp):
     repetitions: each a one-line error and exit status 2."""
     a = recorded("a")
     exe = EXECUTABLES[0]
-    victim = timed_names({exe: a[exe]})[0]
+    victim = next(b["name"] for b in SET if b["executable"] == exe and "reference" in b)
 
     def without(docs, name):
         out = copy.deepcopy(docs)
