@@ -4,7 +4,7 @@ compares it with a baseline, both as Google Benchmark JSON (one file per executa
 
 Times are judged as ratios to a reference benchmark of the same run (BM_FftwPair of the same size), so
 a slower or faster machine is not a regression. A timed benchmark fails only when compare.py's U test
-(gbench.report, the Mann-Whitney U test over repetitions) finds the two ratio samples different AND its
+(gbench.report.calc_utest, Mann-Whitney over the repetitions) finds the two ratio samples different AND its
 median ratio grew by at least the perf set's min_effect; deterministic counters must match exactly.
 
   perf_compare.py run --build BUILD --out DIR        run the perf set, write DIR/<executable>.json
@@ -223,19 +223,11 @@ class Row:
     verdict: str = "ok"
 
 
-def as_gbench(ratio_by_name):
-    """Ratios dressed as Google Benchmark repetitions, so gbench.report's own U test judges them."""
-    return {"benchmarks": [{"name": name, "run_type": "iteration", "time_unit": "s",
-                            "real_time": r, "cpu_time": r}
-                           for name, rs in ratio_by_name.items() for r in rs]}
-
-
 def compare(report, perf_set, base_docs, cur_docs):
     """(rows of the table, one message per regression)."""
     base = repetitions(report, base_docs, perf_set, "baseline")
     cur = repetitions(report, cur_docs, perf_set, "current run")
     base_r, cur_r = ratios(base, perf_set, "baseline"), ratios(cur, perf_set, "current run")
-    diff = {d["name"]: d for d in report.get_difference_report(as_gbench(base_r), as_gbench(cur_r), utest=True)}
     rows, regressions = [], []
     for b in perf_set.benchmarks:
         if b.reference is None:
@@ -248,10 +240,9 @@ def compare(report, perf_set, base_docs, cur_docs):
         else:
             m_base, m_cur = statistics.median(base_r[b.name]), statistics.median(cur_r[b.name])
             effect = m_cur / m_base
-            utest = diff.get(b.name, {}).get("utest") or {}
-            p = utest.get("time_pvalue")
-            if p is None:  # gbench gives no p-value when every ratio is identical in both samples
-                p = 1.0
+            # compare.py's U test, on the ratio samples ([baseline, current] as both its time and CPU input)
+            samples = [base_r[b.name], cur_r[b.name]]
+            _, _, p = report.calc_utest(samples, samples)
             differ = p < perf_set.alpha
             row = Row(b.name, f"{m_base:.3f}x", f"{m_cur:.3f}x", f"{effect - 1:+.1%}", f"{p:.2g}")
             if differ and effect >= perf_set.min_effect:
@@ -271,10 +262,10 @@ def compare(report, perf_set, base_docs, cur_docs):
             (want,) = want
             got = counter_values(cur, b.name, counter, "current run")
             wrong = [v for v in got if v != want]
-            row = Row(f"{b.name} {counter}", f"{want:g}", f"{wrong[0] if wrong else want:g}", verdict="ok")
+            row = Row(f"{b.name} {counter}", f"{want:.12g}", f"{wrong[0] if wrong else want:.12g}", verdict="ok")
             if wrong:
                 row.verdict = "CHANGED"
-                regressions.append(f"changed count: {b.name} {counter} = {wrong[0]:g} now, {want:g} in the baseline "
+                regressions.append(f"changed count: {b.name} {counter} = {wrong[0]:.12g} now, {want:.12g} in the baseline "
                                    f"(must match exactly; {len(wrong)} of {len(got)} repetitions differ)")
             rows.append(row)
     return rows, regressions
