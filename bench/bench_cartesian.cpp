@@ -16,28 +16,21 @@ namespace {
 using namespace diskgrav;
 using namespace diskgrav::bench;
 
-// One in-place r2c + c2r pair of the padded 2n x 2n grid with the solver's planner and threads: the
-// reference every solve is divided by (DESIGN.md "Performance conventions").
-template <class Real>
-void BM_FftwPair(benchmark::State& state) {
-  const PeakMemory memory;
-  const int n = static_cast<int>(state.range(0)), N = 2 * n;
-  BasicFftwBuffer<Real> buf(static_cast<std::size_t>(N) * 2 * (N / 2 + 1));
-  BasicFftwPlan<Real> r2c, c2r;
-  {
-    Fftw::PlannerLock lock(0);
-    const unsigned flags = planner_flags(planner());
-    r2c = BasicFftwPlan<Real>(FftwApi<Real>::plan_r2c_2d(N, N, buf.data(), buf.complex(), flags));
-    c2r = BasicFftwPlan<Real>(FftwApi<Real>::plan_c2r_2d(N, N, buf.complex(), buf.data(), flags));
-  }
-  Fftw::save_wisdom(planner());
-  for (auto _ : state) {
-    r2c.execute();
-    c2r.execute();
-    benchmark::ClobberMemory();
-  }
-  set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0), 
-               std::string(FftwApi<Real>::name) + " r2c+c2r " + std::to_string(N) + "^2 planner=" + std::string(planner_name(planner())));
+// The workload disk on the solver's cells in the solver's own sampling, computed once: loading it is
+// then a copy, not an evaluation, so the untimed part of each iteration stays small.
+template <class Solver>
+std::vector<double> sampled_density(const Solver& solver) {
+  const CartesianGrid& g = solver.grid();
+  const bool average = solver.sampling() == Sampling::cell_average;
+  std::vector<double> sigma(g.cells());
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
+      sigma[static_cast<std::size_t>(j) * g.nx + i] =
+          average ? workload_disk().cell_average(xa, xa + g.hx, ya, ya + g.hy) : workload_disk().sigma(g.xc(i), g.yc(j));
+    }
+  return sigma;
 }
 
 template <class Solver>
@@ -56,10 +49,11 @@ void BM_CartesianSolve(benchmark::State& state) {
   const PeakMemory memory;
   const int n = static_cast<int>(state.range(0));
   Solver solver = make_cartesian<Solver>(n, Kind);
+  const std::vector<double> sigma = sampled_density(solver);
   PhaseCounters phases;
   for (auto _ : state) {
     state.PauseTiming();
-    solver.load_profile(workload_disk());  // the in-place forward transform consumes the charges
+    solver.load_grid(sigma);  // the in-place forward transform consumes the charges
     state.ResumeTiming();
     phases.add(solver.solve());
   }

@@ -2,7 +2,7 @@
 // after the density turned by one cell, the paper's time-step situation) and by the direct method;
 // one SOR sweep (fixed budget of one) with its phases; deposit and interpolation. Grids nr x 2nr with
 // nz = nr (hz = hr, height = radius) and radius twice the workload disk's; nr = 64 .. 256 by default,
-// 512 with --max-n=512. The `iterations` counter (SOR sweeps per solve, summed over the harmonics)
+// 512 with --max-n=512. The `sor_iterations` counter (SOR sweeps per solve, summed over the harmonics)
 // is deterministic for a fixed input and FFTW_ESTIMATE plans; the CI check compares it exactly.
 #include <benchmark/benchmark.h>
 
@@ -54,7 +54,8 @@ void BM_CylindricalSolve(benchmark::State& state) {
     phases.add(solver.solve());
   }
   phases.set(state);
-  state.counters["iterations"] =
+  // Not "iterations": Google Benchmark's JSON has its own field of that name (the loop count).
+  state.counters["sor_iterations"] =
       benchmark::Counter(static_cast<double>(phases.iterations()), benchmark::Counter::kAvgIterations);
   set_counters(state, static_cast<double>(solver.cell_count()) * solver.domain().nz, memory,
                Fftw::resolve_threads(0), solver.options());
@@ -67,6 +68,10 @@ void register_benchmarks() {
     b->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   using S = CylindricalSolver;
+  // The machine's yardstick in this executable's own run, so a cylindrical time can be judged as a
+  // ratio (scripts/perf-check): the bare pair of a 512^2 padded grid, named apart from
+  // bench_cartesian's BM_FftwPair/<n> so that names stay unique across the executables.
+  benchmark::RegisterBenchmark("BM_FftwPairYardstick", BM_FftwPair<double>)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
   sizes(benchmark::RegisterBenchmark("BM_CylindricalSolve/sor-cold",
                                      BM_CylindricalSolve<SolveMethod::sor, StartMode::cold, 0>));
   sizes(benchmark::RegisterBenchmark("BM_CylindricalSolve/sor-warm",

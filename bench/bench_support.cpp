@@ -57,7 +57,8 @@ void set_counters(benchmark::State& state, double cells, const PeakMemory& memor
                   const std::string& options) {
   state.counters["cells_per_second"] = benchmark::Counter(cells, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["peak_rss_bytes"] = static_cast<double>(memory.peak_bytes());
-  state.counters["threads"] = threads;
+  // Not "threads": Google Benchmark's JSON has its own field of that name (its benchmark threads).
+  state.counters["solver_threads"] = threads;
   state.SetLabel(options);
 }
 

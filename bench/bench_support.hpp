@@ -27,7 +27,7 @@ class PeakMemory {
 };
 
 // Counters every benchmark carries: cells per second (iteration-invariant rate), peak resident bytes,
-// threads; the solver's option string (kernel or method, planner, threads) goes into the label.
+// solver_threads; the solver's option string (kernel or method, planner, threads) goes into the label.
 void set_counters(benchmark::State& state, double cells, const PeakMemory& memory, int threads,
                   const std::string& options);
 

@@ -1,6 +1,7 @@
 // The workload every benchmark solves (the clumps disk of the accuracy harness: a smooth disk with
 // dense clumps, the case where iterative solvers work hardest) and the benchmarks written once for
-// any solver type: particle deposit and interpolation, and the solver's phase timers as counters.
+// every executable: the bare FFTW pair (the machine's yardstick), particle deposit and interpolation
+// for any solver type, and the solver's phase timers as counters.
 #pragma once
 #include <benchmark/benchmark.h>
 
@@ -13,6 +14,7 @@
 
 #include "bench_support.hpp"
 #include "diskgrav/analytic_disk.hpp"
+#include "diskgrav/fftw.hpp"
 #include "diskgrav/gravity_solver.hpp"
 
 namespace diskgrav::bench {
@@ -81,6 +83,30 @@ inline Particles workload_particles(std::size_t count) {
   }
   p.m.assign(count, workload_disk().mass() / static_cast<double>(count));
   return p;
+}
+
+// One in-place r2c + c2r pair of the padded 2n x 2n grid with the solver's planner and threads: the
+// reference every solve is divided by (DESIGN.md "Performance conventions").
+template <class Real>
+void BM_FftwPair(benchmark::State& state) {
+  const PeakMemory memory;
+  const int n = static_cast<int>(state.range(0)), N = 2 * n;
+  BasicFftwBuffer<Real> buf(static_cast<std::size_t>(N) * 2 * (N / 2 + 1));
+  BasicFftwPlan<Real> r2c, c2r;
+  {
+    Fftw::PlannerLock lock(0);
+    const unsigned flags = planner_flags(planner());
+    r2c = BasicFftwPlan<Real>(FftwApi<Real>::plan_r2c_2d(N, N, buf.data(), buf.complex(), flags));
+    c2r = BasicFftwPlan<Real>(FftwApi<Real>::plan_c2r_2d(N, N, buf.complex(), buf.data(), flags));
+  }
+  Fftw::save_wisdom(planner());
+  for (auto _ : state) {
+    r2c.execute();
+    c2r.execute();
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, double(n) * n, memory, Fftw::resolve_threads(0),
+               std::string(FftwApi<Real>::name) + " r2c+c2r " + std::to_string(N) + "^2 planner=" + std::string(planner_name(planner())));
 }
 
 template <class Solver>

@@ -342,7 +342,7 @@ def run_executable(build, exe, perf_set, out):
     if r.returncode != 0:
         raise BadInput(f"{exe} exited with status {r.returncode} (see {log})")
     doc = read_json(raw)
-    threads = {e.get("threads") for e in doc["benchmarks"]
+    threads = {e.get("solver_threads", e.get("threads")) for e in doc["benchmarks"]
                if isinstance(e, dict) and e.get("run_type", "iteration") == "iteration"}
     if threads - {1, 1.0, None}:
         raise BadInput(f"{exe} ran on {sorted(threads)} threads; the perf set must run on one")
