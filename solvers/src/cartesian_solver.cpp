@@ -284,7 +284,7 @@ void BasicCartesianSolver<Real>::finish_load() {
 template <class Real>
 template <class Multiply>
 void BasicCartesianSolver<Real>::column_pass(bool transform_forward, Real* out, Multiply multiply) const {
-  const std::size_t ncols = grid_.nx + 1, rows = padded_rows_, blocks = (ncols + block_ - 1) / block_;
+  const std::size_t ncols = grid_.nx + 1, rows = padded_rows_, ny = grid_.ny, blocks = (ncols + block_ - 1) / block_;
   // The charge spectrum is needed again by the force kernels: then it goes back into work_.
   const bool keep_spectrum = transform_forward && options_.accel == AccelMethod::kernel;
   Real* w = work_.data();
@@ -294,12 +294,15 @@ void BasicCartesianSolver<Real>::column_pass(bool transform_forward, Real* out, 
     const std::size_t c0 = b * block_, width = std::min(block_, ncols - c0);
     const bool tail = width < block_;
     Real* z = scratch_.data() + 2 * block_ * rows * static_cast<std::size_t>(omp_get_thread_num());
-    // Column c of the block is z[2 (c rows + ky)]: gather the block from the half-complex rows.
-    for (std::size_t ky = 0; ky < rows; ++ky)
+    // Column c of the block is z[2 (c rows + ky)]: gather the block from the half-complex rows. Before
+    // the forward column transform the upper ny rows are the zero padding: written, not read.
+    const std::size_t gathered = transform_forward ? ny : rows;
+    for (std::size_t ky = 0; ky < gathered; ++ky)
       for (std::size_t c = 0; c < width; ++c) {
         z[2 * (c * rows + ky)] = w[2 * (ky * ncols + c0 + c)];
         z[2 * (c * rows + ky) + 1] = w[2 * (ky * ncols + c0 + c) + 1];
       }
+    for (std::size_t c = 0; c < width; ++c) std::fill_n(z + 2 * (c * rows + gathered), 2 * (rows - gathered), Real(0));
     Complex* zc = reinterpret_cast<Complex*>(z);
     if (transform_forward) (tail ? tail_forward_ : columns_forward_).execute_dft(zc, zc);
     if (keep_spectrum)
@@ -311,7 +314,8 @@ void BasicCartesianSolver<Real>::column_pass(bool transform_forward, Real* out, 
     for (std::size_t c = 0; c < width; ++c)
       for (std::size_t ky = 0; ky < rows; ++ky) multiply(ky, c0 + c, z + 2 * (c * rows + ky));
     (tail ? tail_backward_ : columns_backward_).execute_dft(zc, zc);
-    for (std::size_t ky = 0; ky < rows; ++ky)
+    // Only the ny rows the inverse row pass transforms are wanted back (rows 0 .. ny - 1).
+    for (std::size_t ky = 0; ky < ny; ++ky)
       for (std::size_t c = 0; c < width; ++c) {
         out[2 * (ky * ncols + c0 + c)] = z[2 * (c * rows + ky)];
         out[2 * (ky * ncols + c0 + c) + 1] = z[2 * (c * rows + ky) + 1];
