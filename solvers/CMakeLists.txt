@@ -7,12 +7,24 @@ diskgrav_library(diskgrav_solvers solvers
   src/green_kernel.cpp
   src/cloud_in_cell.cpp
   src/cartesian_solver.cpp
+  src/cartesian_differences.cpp
+  src/harmonic_exchange.cpp
   src/cylindrical_cic.cpp
   src/multipole_boundary.cpp
   src/cylindrical_solver.cpp
   src/memory.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
+
+# Distributed memory (docs/mpi.md): the FFTW-MPI Cartesian solver, harmonics over ranks, the MPI session.
+if(DISKGRAV_MPI)
+  diskgrav_library(diskgrav_mpi mpi
+    src/mpi_session.cpp
+    src/mpi_cartesian_solver.cpp
+    src/mpi_harmonic_exchange.cpp
+  )
+  target_link_libraries(diskgrav_mpi PUBLIC diskgrav_solvers MPI::MPI_CXX ${FFTW3_MPI_LIBRARY} PRIVATE fmt::fmt)
+endif()
 
 diskgrav_library(diskgrav_io io
   src/h5_file.cpp

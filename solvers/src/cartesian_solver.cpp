@@ -14,6 +14,7 @@
 #include <cmath>
 #include <string>
 
+#include "diskgrav/cartesian_differences.hpp"
 #include "diskgrav/cloud_in_cell.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/memory.hpp"
@@ -356,7 +357,7 @@ const SolveReport& CartesianSolver::solve_accelerations() {
   auto t = Clock::now();
   bool finite = true;
   if (options_.accel == AccelMethod::finite_difference) {
-    differentiate_phi();
+    difference_rows(grid_, phi_.data(), 0, 0, grid_.ny, gx_.data(), gy_.data(), threads_);
     accel_report_.add_phase("differences", seconds_since(t));
   } else {
     double* out = product_.data();
@@ -373,27 +374,6 @@ const SolveReport& CartesianSolver::solve_accelerations() {
   }
   if (!finite) throw SolveError("Cartesian solve produced a non-finite acceleration");
   return accel_report_;
-}
-
-// g = -grad Phi by second-order differences: central inside, one-sided three-point at the edges.
-void CartesianSolver::differentiate_phi() {
-  const int nx = grid_.nx, ny = grid_.ny;
-  const double ax = -0.5 / grid_.hx, ay = -0.5 / grid_.hy;
-  const double* f = phi_.data();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    const std::size_t r = static_cast<std::size_t>(j) * nx;
-    for (int i = 0; i < nx; ++i) {
-      const std::size_t c = r + i;
-      gx_[c] = ax * (i == 0        ? -3 * f[c] + 4 * f[c + 1] - f[c + 2]
-                     : i == nx - 1 ? 3 * f[c] - 4 * f[c - 1] + f[c - 2]
-                                   : f[c + 1] - f[c - 1]);
-      const std::size_t up = nx, up2 = 2 * static_cast<std::size_t>(nx);
-      gy_[c] = ay * (j == 0        ? -3 * f[c] + 4 * f[c + up] - f[c + up2]
-                     : j == ny - 1 ? 3 * f[c] - 4 * f[c - up] + f[c - up2]
-                                   : f[c + up] - f[c - up]);
-    }
-  }
 }
 
 std::span<const double> CartesianSolver::accel(int component) const {

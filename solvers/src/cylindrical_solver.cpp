@@ -157,8 +157,11 @@ std::size_t CylindricalSolver::memory_bytes(const CylindricalGrid& grid, const C
   const CylinderDomain d = resolve_domain(grid, o);
   const std::size_t nr = grid.nr, nphi = grid.nphi, nz = d.nz, nharm = nphi / 2 + 1;
   const std::size_t threads = Fftw::resolve_threads(o.threads);
-  const std::size_t per_harmonic = 2 * nr * nz + 10 * nr;
-  const std::size_t spectra = nharm * (6 * nr + 2 * nz);
+  // Each process of a distributed run holds the solutions of at most ceil(harmonics / parts).
+  const std::size_t parts = o.exchange ? static_cast<std::size_t>(std::max(1, o.exchange->parts())) : 1;
+  const std::size_t owned = (nharm + parts - 1) / parts;
+  const std::size_t per_harmonic = 10 * nr;
+  const std::size_t spectra = nharm * (6 * nr + 2 * nz) + owned * 2 * nr * nz;
   const std::size_t planes = nphi * (6 * nr + nz);
   const std::size_t per_thread = 4 * nr * nz + 7 * nr;
   return (nharm * per_harmonic + spectra + planes + threads * per_thread + 7 * nr + 2 * nz) * sizeof(double);
@@ -177,6 +180,10 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
     throw InputError("softening " + format_number(options_.softening) + " must lie in [0, " +
                      format_number(domain_.zc(nz - 1)) + "], the top cell centre");
   if (options_.threads < 0) throw InputError("threads must not be negative (0: all cores)");
+  if (options_.exchange && options_.exchange->parts() > nphi / 2 + 1)
+    throw InputError(std::to_string(options_.exchange->parts()) + " processes are more than the " +
+                     std::to_string(nphi / 2 + 1) + " angular harmonics of nphi = " + std::to_string(nphi) +
+                     ": each needs at least one harmonic");
   multipole_ = std::make_unique<MultipoleExpansion>(options_.multipole_order);
   require_memory(memory_bytes(grid, options_),
                  "cylindrical grid " + std::to_string(nr) + " x " + std::to_string(nphi) + " x " + std::to_string(nz));
@@ -220,7 +227,6 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
   for (int m = 0; m < nharm_; ++m) {
     Harmonic& h = harmonics_[m];
     h.m = m;
-    h.x = FftwBuffer(2 * static_cast<std::size_t>(nr) * nz);
     h.kdiag.resize(nr);
     for (int i = 0; i < nr; ++i) h.kdiag[i] = a_in_[i] + a_out_[i] * (i == nr - 1 ? 2 : 1) + double(m) * m * inv_r_[i];
     for (int kind = 0; kind < 3; ++kind) {
@@ -233,6 +239,17 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
     estimate_omega(h);
     h.omega = options_.omega > 0 ? options_.omega : h.optimal_omega;
   }
+  // Only the owned harmonics hold a solution (and warm state).
+  owner_.assign(nharm_, 0);
+  if (options_.exchange) {
+    std::vector<double> cost(nharm_);
+    for (int m = 0; m < nharm_; ++m) cost[m] = harmonic_cost(harmonics_[m]);
+    owner_ = assign_harmonics(cost, options_.exchange->parts());
+    part_ = options_.exchange->part();
+    status_records_.resize(4 * static_cast<std::size_t>(nharm_));
+  }
+  for (Harmonic& h : harmonics_)
+    if (owner_[h.m] == part_) h.x = FftwBuffer(2 * static_cast<std::size_t>(nr) * nz);
 
   twiddle_in_.resize(nz);
   twiddle_out_.resize(nz);
@@ -319,6 +336,22 @@ double CylindricalSolver::optimal_omega(int m) const {
 const HarmonicStatus& CylindricalSolver::harmonic_status(int m) const {
   require_harmonic(m);
   return harmonics_[m].status;
+}
+int CylindricalSolver::harmonic_owner(int m) const {
+  require_harmonic(m);
+  return owner_[m];
+}
+
+// Relative cost of a harmonic, for sharing them out: SOR needs about 1 / -ln(rho) sweeps per decade,
+// rho the spectral radius of the SOR iteration (Young: omega - 1 from the optimum on, larger below it,
+// sqrt(rho) = (omega rho_J + sqrt(omega^2 rho_J^2 - 4 (omega - 1))) / 2); m = 0 has rho_J nearest 1.
+// The direct method costs the same for every m.
+double CylindricalSolver::harmonic_cost(const Harmonic& h) const {
+  if (control_.method == SolveMethod::direct) return 1;
+  const double w = h.omega, r = h.rho_jacobi, disc = w * w * r * r - 4 * (w - 1);
+  const double root = disc > 0 ? 0.5 * (w * r + std::sqrt(disc)) : 0.0;
+  const double rho = std::clamp(disc > 0 ? root * root : w - 1, 1e-12, 1 - 1e-15);
+  return 1 + 1 / -std::log(rho);
 }
 
 void CylindricalSolver::set_omega(int m, double omega) {
@@ -635,7 +668,25 @@ void CylindricalSolver::prepare_sources() {
 // sweeps, so they start first and the cheap high ones fill the gaps.
 void CylindricalSolver::solve_harmonics() {
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
-  for (int m = 0; m < nharm_; ++m) solve_one(harmonics_[m], scratch_[omp_get_thread_num()]);
+  for (int m = 0; m < nharm_; ++m)
+    if (owner_[m] == part_) solve_one(harmonics_[m], scratch_[omp_get_thread_num()]);
+  share_statuses();
+}
+
+void CylindricalSolver::share_statuses() {
+  if (!options_.exchange) return;
+  double* rec = status_records_.data();
+  for (const Harmonic& h : harmonics_) {
+    double* r = rec + 4 * h.m;
+    r[0] = h.residual_norm2, r[1] = static_cast<double>(h.status.iterations), r[2] = h.status.residual;
+    r[3] = h.status.converged ? 1 : 0;
+  }
+  options_.exchange->share(rec, 4, owner_);
+  for (Harmonic& h : harmonics_) {
+    const double* r = rec + 4 * h.m;
+    h.residual_norm2 = r[0];
+    h.status = {static_cast<long>(r[1]), r[2], r[3] != 0};
+  }
 }
 
 // Totals of the report; in tolerance mode a harmonic that missed the tolerance fails the solve.
@@ -675,6 +726,7 @@ void CylindricalSolver::plane_spectrum(double z) {
   const double t = u < 0 ? 0.0 : u - j;
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (int m = 0; m < nharm_; ++m) {
+    if (owner_[m] != part_) continue;  // shared below
     const double* x = harmonics_[m].x.data();
     double* out = plane_hat_.data() + m * line;
     if (u < 0) {
@@ -684,6 +736,8 @@ void CylindricalSolver::plane_spectrum(double z) {
       for (std::size_t n = 0; n < line; ++n) out[n] = (1 - t) * x[j * line + n] + t * x[(j + 1) * line + n];
     }
   }
+  // The one collective that assembles the in-plane result of a distributed run.
+  if (options_.exchange) options_.exchange->share(plane_hat_.data(), line, owner_);
 }
 
 void CylindricalSolver::inverse_transform(double* out) {
@@ -717,6 +771,9 @@ const SolveReport& CylindricalSolver::solve() {
 
 const HarmonicStatus& CylindricalSolver::solve_harmonic(int m) {
   require_harmonic(m);
+  if (owner_[m] != part_)
+    throw InputError("harmonic m = " + std::to_string(m) + " is solved by process " + std::to_string(owner_[m]) +
+                     ", not by this one (" + std::to_string(part_) + ")");
   Harmonic& h = harmonics_[m];
   prepare_sources();
   solve_one(h, scratch_[0]);

@@ -98,11 +98,12 @@ void Fftw::load_wisdom() {
   (void)loaded;
 }
 
-void Fftw::save_wisdom(Planner planner) {
+void Fftw::save_wisdom(Planner planner) { save_wisdom(planner, wisdom_path()); }
+
+void Fftw::save_wisdom(Planner planner, const std::filesystem::path& path) {
   if (planner == Planner::estimate) return;
   std::lock_guard lock(planner_mutex());
   if (!wisdom_changed()) return;
-  const auto path = wisdom_path();
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   // Atomic: write beside, then rename, so a concurrent reader never sees half a wisdom file.

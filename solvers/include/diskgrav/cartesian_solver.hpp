@@ -82,7 +82,6 @@ class CartesianSolver final : public GravitySolver {
   void potential_columns(double* out) const;
   void force_columns(int component, double* out) const;
   void extract(const double* from, std::vector<double>& to, bool& finite) const;
-  void differentiate_phi();
 
   CartesianGrid grid_;
   CartesianOptions options_;

@@ -14,6 +14,7 @@
 
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/gravity_solver.hpp"
+#include "diskgrav/harmonic_exchange.hpp"
 #include "diskgrav/multipole_boundary.hpp"
 
 namespace diskgrav {
@@ -62,6 +63,10 @@ struct CylindricalOptions {
   // Tests only: Dirichlet values from this exact potential Phi(r, phi, z) instead of the multipole
   // expansion, to separate boundary error from interior error. No validity check is made.
   std::function<double(double r, double phi, double z)> exact_boundary;
+  // Distributed runs (docs/mpi.md): the harmonics are shared among exchange->parts() processes, each
+  // solving (and holding the solution of) only its own; statuses and the in-plane spectrum are then
+  // shared, so every process ends with the whole in-plane result. Null: this process owns all.
+  std::shared_ptr<HarmonicExchange> exchange;
 };
 
 // Outcome of one harmonic's last solve.
@@ -99,12 +104,15 @@ class CylindricalSolver final : public GravitySolver {
   // Throws InputError for omega outside (0, 2) or m outside the harmonics.
   void set_omega(int m, double omega);
   const HarmonicStatus& harmonic_status(int m) const;
+  // The process that solves harmonic m (0 without an exchange), and whether it is this one.
+  int harmonic_owner(int m) const;
   const SolveControl& control() const { return control_; }
   void set_control(const SolveControl& control);
   // Forgets the warm state: the next solve starts from zero.
   void reset_solution();
   // Solves harmonic m alone on the loaded density (sources prepared once per load); the plane
-  // potential is not updated. Tolerance mode throws SolveError as solve() does.
+  // potential is not updated. Tolerance mode throws SolveError as solve() does. With an exchange, only
+  // for a harmonic this process owns (InputError otherwise).
   const HarmonicStatus& solve_harmonic(int m);
   // Phi(r_i, phi_k, z) on the plane cells' layout for 0 <= z <= z_{nz-1}, from the last solution
   // (z = 0 gives the in-plane value). Throws InputError for z outside or a wrong output length.
@@ -149,6 +157,8 @@ class CylindricalSolver final : public GravitySolver {
   void plane_spectrum(double z);
   void inverse_transform(double* out);
   void summarise_harmonics();
+  void share_statuses();  // with an exchange: every harmonic's status on every process
+  double harmonic_cost(const Harmonic& h) const;
   // One harmonic.
   void solve_one(Harmonic& h, Scratch& s);
   void start(Harmonic& h);
@@ -175,6 +185,9 @@ class CylindricalSolver final : public GravitySolver {
   std::vector<double> a_in_, a_out_, c_, inv_r_, src_, cos_phi_, sin_phi_;
   std::vector<double> twiddle_in_, twiddle_out_;  // the DCT-IV's nz/2 complex twiddles t1, t2
   std::vector<Harmonic> harmonics_;
+  std::vector<int> owner_;             // process solving each harmonic (all 0 without an exchange)
+  int part_ = 0;                       // this process
+  std::vector<double> status_records_;  // share_statuses()' buffer
   std::vector<Scratch> scratch_;
   FftwBuffer sigma_, sigma_hat_;  // sigma a[k*nr + i]; its spectrum [m][i] complex
   FftwBuffer side_, side_hat_;    // side values a[k*nz + j]; spectrum [m][j]

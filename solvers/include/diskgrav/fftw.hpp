@@ -49,6 +49,8 @@ class FftwPlan {
   void execute_c2r(fftw_complex* in, double* out) const { fftw_execute_dft_c2r(plan_.get(), in, out); }
   void execute_dft(fftw_complex* in, fftw_complex* out) const { fftw_execute_dft(plan_.get(), in, out); }
   explicit operator bool() const { return plan_ != nullptr; }
+  // The plan itself, for the execute functions of FFTW's MPI interface.
+  fftw_plan get() const { return plan_.get(); }
 
  private:
   struct Destroy {
@@ -77,6 +79,8 @@ class Fftw {
   // Saves the accumulated wisdom atomically if planning with `planner` added to it (FFTW_ESTIMATE
   // plans measure nothing and are not worth a file).
   static void save_wisdom(Planner planner);
+  // The same into another file (distributed plans keep one file per rank count).
+  static void save_wisdom(Planner planner, const std::filesystem::path& path);
   static std::string version();
 };
 
