@@ -7,3 +7,36 @@ function(diskgrav_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=2")
 endfunction()
+
+# diskgrav_add_mpi_test(NAME RANKS k... COMMAND exe args...): the same command at each rank count as
+# CTest cases NAME_npK, under mpiexec with one thread per rank, passive OpenMP waiting, the shared-memory
+# transport (btl self,vader), oversubscription allowed (so 4 ranks run on 2 cores) and Open MPI's
+# consent to run as root. A command that starts mpiexec itself (a script comparing runs) takes the
+# launcher as one argument where it writes @MPIRUN@, split on spaces.
+function(diskgrav_add_mpi_test name)
+  cmake_parse_arguments(arg "" "" "RANKS;COMMAND" ${ARGN})
+  foreach(k IN LISTS arg_RANKS)
+    set(launcher ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${k} --oversubscribe --bind-to none
+                 --mca btl self,vader ${MPIEXEC_PREFLAGS})
+    list(JOIN launcher " " launcher_text)
+    list(FIND arg_COMMAND "@MPIRUN@" at)
+    if(at EQUAL -1)
+      set(command ${launcher} ${arg_COMMAND})
+    else()
+      set(command ${arg_COMMAND})
+      list(TRANSFORM command REPLACE "^@MPIRUN@$" "${launcher_text}")
+    endif()
+    add_test(NAME ${name}_np${k} COMMAND ${command})
+    set_tests_properties(${name}_np${k} PROPERTIES TIMEOUT 60 PROCESSORS ${k} ENVIRONMENT
+      "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endfunction()
+
+# diskgrav_add_mpi_gtest(NAME SOURCES ... LIBS ... RANKS ...): a GoogleTest executable with the MPI
+# session's main, all its tests run in one mpiexec per rank count.
+function(diskgrav_add_mpi_gtest name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS;RANKS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES} ${PROJECT_SOURCE_DIR}/solvers/tests/mpi_test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} diskgrav_mpi GTest::gtest)
+  diskgrav_add_mpi_test(${name} RANKS ${arg_RANKS} COMMAND $<TARGET_FILE:${name}>)
+endfunction()

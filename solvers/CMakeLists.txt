@@ -49,3 +49,11 @@ if(DISKGRAV_TESTS)
     SOURCES tests/test_io.cpp
     LIBS diskgrav_io diskgrav_solvers)
 endif()
+
+if(DISKGRAV_TESTS AND DISKGRAV_MPI)
+  # Distributed solvers at 1 to 4 ranks, each against the serial one in the same process.
+  diskgrav_add_mpi_gtest(mpi_cartesian_tests
+    SOURCES tests/test_mpi_cartesian_solver.cpp
+    LIBS diskgrav_solvers diskgrav_validation
+    RANKS 1 2 3 4)
+endif()

@@ -114,6 +114,7 @@ void MpiCartesianSolver::plan_transforms(unsigned flags) {
   if (transform_ == MpiTransform::fftw_mpi) {
     const ptrdiff_t alloc = fftw_mpi_local_size_2d_transposed(n0, ncols, comm_, &ln0, &l0, &ln1, &l1);
     padded_rows_ = static_cast<int>(ln0);
+    padded_row0_ = static_cast<int>(l0);
     row0_ = static_cast<int>(std::min(l0, ny));
     rows_ = static_cast<int>(std::min(l0 + ln0, ny)) - row0_;
     kx0_ = static_cast<int>(l1);
@@ -132,7 +133,7 @@ void MpiCartesianSolver::plan_transforms(unsigned flags) {
   const ptrdiff_t shape[2] = {ny, ncols};
   const ptrdiff_t alloc = fftw_mpi_local_size_many_transposed(2, shape, 2, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK,
                                                               comm_, &ln0, &l0, &ln1, &l1);
-  row0_ = static_cast<int>(l0);
+  row0_ = padded_row0_ = static_cast<int>(l0);
   rows_ = padded_rows_ = static_cast<int>(ln0);
   kx0_ = static_cast<int>(l1);
   nkx_ = static_cast<int>(ln1);
@@ -182,7 +183,7 @@ void MpiCartesianSolver::compute_kernel_spectra() {
   FftwPlan own_plan;
   FftwBuffer* buffer = &work_;
   const FftwPlan* plan = &r2c_;
-  ptrdiff_t ln0 = padded_rows_, l0 = row0_, ln1 = 0, l1 = 0;
+  ptrdiff_t ln0 = padded_rows_, l0 = padded_row0_, ln1 = 0, l1 = 0;
   if (transform_ == MpiTransform::half) {
     const ptrdiff_t alloc = fftw_mpi_local_size_2d_transposed(n0, ncols, comm_, &ln0, &l0, &ln1, &l1);
     if (ln1 != nkx_ || l1 != kx0_) throw std::logic_error("FFTW-MPI's r2c and transpose bands of kx differ");

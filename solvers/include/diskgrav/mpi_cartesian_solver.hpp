@@ -107,7 +107,7 @@ class MpiCartesianSolver final : public GravitySolver {
   int rank_ = 0, ranks_ = 1, threads_ = 1;
   std::size_t stride_ = 0;              // doubles per padded row: 2 (nx + 1)
   int row0_ = 0, rows_ = 0;             // physical rows owned
-  int padded_rows_ = 0;                 // rows of work_ (fftw-mpi: the padded slab; half: rows_)
+  int padded_row0_ = 0, padded_rows_ = 0;  // rows of work_ (fftw-mpi: the padded slab; half: rows_)
   int kx0_ = 0, nkx_ = 0;               // spectral columns owned
   std::vector<int> rank_row0_, rank_rows_;  // every rank's physical rows (for the halo exchange)
   FftwBuffer work_;     // this rank's padded rows; fftw-mpi: in place, also the transposed spectrum
