@@ -56,4 +56,8 @@ if(DISKGRAV_TESTS AND DISKGRAV_MPI)
     SOURCES tests/test_mpi_cartesian_solver.cpp
     LIBS diskgrav_solvers diskgrav_validation
     RANKS 1 2 3 4)
+  diskgrav_add_mpi_gtest(mpi_cylindrical_tests
+    SOURCES tests/test_mpi_cylindrical_solver.cpp
+    LIBS diskgrav_solvers diskgrav_validation
+    RANKS 1 2 3 4)
 endif()
