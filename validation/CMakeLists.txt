@@ -13,8 +13,13 @@ add_executable(diskgrav
   src/potential_command.cpp
   src/accuracy_command.cpp
   src/stability_command.cpp
+  src/world.cpp
 )
 target_link_libraries(diskgrav PRIVATE diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
+if(DISKGRAV_MPI)
+  target_link_libraries(diskgrav PRIVATE diskgrav_mpi)
+  target_compile_definitions(diskgrav PRIVATE DISKGRAV_HAVE_MPI)
+endif()
 target_compile_options(diskgrav PRIVATE -Wall -Wextra)
 
 if(DISKGRAV_TESTS)
@@ -27,6 +32,11 @@ if(DISKGRAV_TESTS)
   add_test(NAME cli_potential_equals_direct_sum
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
   set_tests_properties(cli_bad_input cli_potential_equals_direct_sum PROPERTIES TIMEOUT 120)
+  if(DISKGRAV_MPI)
+    # `mpirun -np K diskgrav potential` against the serial run, and its refusals.
+    diskgrav_add_mpi_test(cli_potential_mpi RANKS 1 2 3 4
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_mpi.py $<TARGET_FILE:diskgrav> @MPIRUN@)
+  endif()
 endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")

@@ -130,9 +130,11 @@ OpenDataset open_dataset(hid_t file, const std::string& file_name, const std::st
 }
 
 // Reads a numeric dataset of the given rank as float64 (HDF5 converts integer and float32 data on
-// reading) and stores its dimensions in *shape.
+// reading) and stores its dimensions in *shape. With `rows` (first row, count), only those rows of a
+// rank-2 dataset are read (a hyperslab: a slab-decomposed rank reads just its own).
 std::vector<double> read_float64(hid_t file, const std::string& file_name, const std::string& name,
-                                 std::size_t rank, std::vector<std::size_t>* shape) {
+                                 std::size_t rank, std::vector<std::size_t>* shape,
+                                 const std::pair<std::size_t, std::size_t>* rows = nullptr) {
   const OpenDataset d = open_dataset(file, file_name, name);
   Handle type(H5Dget_type(d.dataset.get()), H5Tclose);
   const H5T_class_t cls = H5Tget_class(type.get());
@@ -142,10 +144,23 @@ std::vector<double> read_float64(hid_t file, const std::string& file_name, const
     throw InputError(d.what + " has rank " + std::to_string(d.shape.size()) + ", expected " +
                      std::to_string(rank));
   *shape = d.shape;
-
-  std::vector<double> data(product(d.shape));
-  if (!data.empty() && H5Dread(d.dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                               data.data()) < 0)
+  if (!rows) {
+    std::vector<double> data(product(d.shape));
+    if (!data.empty() && H5Dread(d.dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                 data.data()) < 0)
+      throw InputError(d.what + " cannot be read as float64");
+    return data;
+  }
+  if (rank != 2 || rows->first + rows->second > d.shape[0])
+    throw InputError(d.what + ": rows " + std::to_string(rows->first) + " .. " +
+                     std::to_string(rows->first + rows->second) + " lie outside its " + std::to_string(d.shape[0]));
+  std::vector<double> data(rows->second * d.shape[1]);
+  if (data.empty()) return data;
+  const hsize_t start[2] = {rows->first, 0}, count[2] = {rows->second, d.shape[1]};
+  Handle file_space(H5Dget_space(d.dataset.get()), H5Sclose);
+  Handle memory_space(H5Screate_simple(2, count, nullptr), H5Sclose);
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+      H5Dread(d.dataset.get(), H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), H5P_DEFAULT, data.data()) < 0)
     throw InputError(d.what + " cannot be read as float64");
   return data;
 }
@@ -307,6 +322,17 @@ Array2D H5File::read_2d(const std::string& name) const {
   Array2D array;
   array.data = read_float64(id_, path_.string(), name, 2, &shape);
   array.rows = shape[0];
+  array.cols = shape[1];
+  return array;
+}
+
+Array2D H5File::read_rows(const std::string& name, std::size_t row0, std::size_t rows) const {
+  require_open();
+  std::vector<std::size_t> shape;
+  const std::pair<std::size_t, std::size_t> range{row0, rows};
+  Array2D array;
+  array.data = read_float64(id_, path_.string(), name, 2, &shape, &range);
+  array.rows = rows;
   array.cols = shape[1];
   return array;
 }

@@ -1,7 +1,9 @@
 // `diskgrav potential`: the potential and accelerations of a density grid read from HDF5, written to
 // HDF5 atomically (DESIGN.md "Files"). The grid attribute picks the backend (Cartesian convolution or
 // cylindrical angular FFT + SOR). Every input is checked before the solve; nothing is written on any
-// error.
+// error. Under mpirun with K > 1 ranks (or with --transform) the distributed backends run (docs/mpi.md):
+// each rank reads only its rows of a Cartesian density, the results are gathered to rank 0, which
+// writes the file once.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,6 +18,11 @@
 #include "diskgrav/h5_file.hpp"
 #include "diskgrav/memory.hpp"
 #include "diskgrav/provenance.hpp"
+#include "world.hpp"
+#ifdef DISKGRAV_HAVE_MPI
+#include "diskgrav/mpi_cartesian_solver.hpp"
+#include "diskgrav/mpi_harmonic_exchange.hpp"
+#endif
 
 namespace diskgrav {
 
@@ -23,6 +30,7 @@ namespace {
 
 struct PotentialArgs {
   std::string input, output, sample, kernel = "lattice", accel = "fd", planner = "measure";
+  std::string transform;  // distributed Cartesian transform; given: distributed even on one rank
   double softening = 0;
   int threads = 0;
   bool verbose = false;
@@ -78,6 +86,9 @@ struct Backend {
   double setup_seconds = 0;
   std::size_t padded_nx = 0, padded_ny = 0;  // Cartesian: the padded grid of the reference pair
   std::function<void(H5File&)> write_grid;   // coordinates and grid attributes of the output
+  // The density of the solver's own cells (a distributed Cartesian rank: its rows only).
+  std::function<std::vector<double>(const H5File&)> read_density;
+  bool row_distributed = false;  // fields must be gathered to rank 0 for output
 };
 
 Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std::vector<std::size_t>& shape) {
@@ -89,13 +100,31 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
   options.accel = parse_accel(args.accel);
   options.planner = parse_planner(args.planner);
   options.threads = args.threads;
-  require_memory(CartesianSolver::memory_bytes(grid, options) + grid.cells() * sizeof(double),
-                 fmt::format("Cartesian grid {} x {} (with the density read from {})", grid.nx, grid.ny, args.input));
-  auto solver = std::make_unique<CartesianSolver>(grid, options);
   Backend b;
-  b.setup_seconds = solver->setup_seconds();
-  b.padded_nx = 2 * grid.nx;
-  b.padded_ny = 2 * grid.ny;
+  if (world().distributed() || !args.transform.empty()) {
+#ifdef DISKGRAV_HAVE_MPI
+    const MpiTransform transform = parse_mpi_transform(args.transform.empty() ? "fftw-mpi" : args.transform);
+    int started = 0;
+    MPI_Initialized(&started);
+    if (!started) throw InputError("--transform runs the distributed solver: start diskgrav with mpirun (-np 1 is fine)");
+    auto solver = std::make_unique<MpiCartesianSolver>(grid, options, MPI_COMM_WORLD, transform);
+    b.setup_seconds = solver->setup_seconds();
+    const std::size_t row0 = solver->row_begin(), rows = solver->row_count();
+    b.read_density = [row0, rows](const H5File& f) { return f.read_rows("/sigma", row0, rows).data; };
+    b.row_distributed = true;
+    b.solver = std::move(solver);
+#else
+    throw InputError("--transform needs a build with DISKGRAV_MPI=ON");
+#endif
+  } else {
+    require_memory(CartesianSolver::memory_bytes(grid, options) + grid.cells() * sizeof(double),
+                   fmt::format("Cartesian grid {} x {} (with the density read from {})", grid.nx, grid.ny, args.input));
+    auto solver = std::make_unique<CartesianSolver>(grid, options);
+    b.setup_seconds = solver->setup_seconds();
+    b.padded_nx = 2 * grid.nx;
+    b.padded_ny = 2 * grid.ny;
+    b.solver = std::move(solver);
+  }
   b.write_grid = [grid, options](H5File& f) {
     std::vector<double> x(grid.nx), y(grid.ny);
     for (int i = 0; i < grid.nx; ++i) x[i] = grid.xc(i);
@@ -111,7 +140,6 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
     f.attribute("softening", options.kernel.softening);
     f.attribute("accel", std::string(accel_method_name(options.accel)));
   };
-  b.solver = std::move(solver);
   return b;
 }
 
@@ -132,6 +160,9 @@ Backend cylindrical_backend(const PotentialArgs& args, const H5File& in, const s
   o.control.max_iter = args.max_iter;
   o.control.budget = args.budget;
   o.control.validate();
+#ifdef DISKGRAV_HAVE_MPI
+  if (world().distributed()) o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
+#endif
   if (args.omega != 0 && !(args.omega > 0 && args.omega < 2))
     throw InputError(fmt::format("--omega {} is outside (0, 2), where SOR converges", args.omega));
   require_memory(CylindricalSolver::memory_bytes(grid, o) + grid.cells() * sizeof(double),
@@ -171,7 +202,8 @@ Backend cylindrical_backend(const PotentialArgs& args, const H5File& in, const s
 }
 
 void run_potential(const PotentialArgs& args) {
-  // 1. Everything the run needs, checked before any work.
+  // 1. Everything the run needs, checked before any work (on every rank alike: they read the same
+  // files; what only rank 0 does, such as the output folder check, it shares through on_root).
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or positive");
   const H5File in = H5File::open_read(args.input);
   const std::string kind = in.read_string("grid");
@@ -179,13 +211,15 @@ void run_potential(const PotentialArgs& args) {
     throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'", args.input, kind));
   const std::vector<std::size_t> shape = density_shape(in);
   const std::vector<Vec2> points = read_points(args.sample);
-  AtomicOutput out(args.output);  // checks the output folder now
+  std::unique_ptr<AtomicOutput> out;
+  on_root([&] { out = std::make_unique<AtomicOutput>(args.output); });  // checks the output folder now
   Backend backend = kind == "cartesian" ? cartesian_backend(args, in, shape) : cylindrical_backend(args, in, shape);
   GravitySolver& solver = *backend.solver;
-  const Array2D sigma = in.read_2d("/sigma");
+  std::vector<double> sigma;
+  on_every_rank([&] { sigma = backend.read_density ? backend.read_density(in) : in.read_2d("/sigma").data; });
 
   // 2. Solve.
-  solver.load_grid(sigma.data);  // refuses non-finite or negative sigma
+  solver.load_grid(sigma);  // refuses non-finite or negative sigma
   const SolveReport report = solver.solve();
   const SolveReport accel_report = solver.solve_accelerations();
   std::vector<double> phi_at(points.size());
@@ -193,62 +227,79 @@ void run_potential(const PotentialArgs& args) {
   solver.interpolate(points, phi_at, g_at);  // refuses points outside the grid
 
   if (args.verbose) {
+    const bool print = world().root();
     std::string phases;
     for (std::size_t p = 0; p < report.phases; ++p)
       phases += fmt::format("{}{} {:.4f}", p ? ", " : "", report.phase[p].name, report.phase[p].seconds);
-    fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s\n",
-               report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
-               backend.setup_seconds);
-    if (backend.padded_nx > 0) {
-      // Median of five more solves of the same density (each consumes its load), against the median
-      // of five bare pairs measured in this process with the same planner and threads.
+    if (print)
+      fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s; "
+                 "{} ranks\n", report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
+                 backend.setup_seconds, world().size);
+    if (kind == "cartesian") {
+      // Median of five more solves of the same density (each consumes its load); serially also against
+      // the median of five bare pairs measured in this process with the same planner and threads.
       std::vector<double> times;
       for (int rep = 0; rep < 5; ++rep) {
-        solver.load_grid(sigma.data);
+        solver.load_grid(sigma);
         times.push_back(solver.solve().seconds);
       }
       std::sort(times.begin(), times.end());
-      const double pair = time_fftw_pair(static_cast<int>(backend.padded_nx), static_cast<int>(backend.padded_ny),
-                                         parse_planner(args.planner), args.threads);
-      fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, median "
-                 "of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny, pair,
-                 times[2] / pair);
+      if (backend.padded_nx == 0) {
+        if (print) fmt::print(stderr, "median of 5 solves {:.4f} s (slowest rank of {})\n", times[2], world().size);
+      } else {
+        const double pair = time_fftw_pair(static_cast<int>(backend.padded_nx), static_cast<int>(backend.padded_ny),
+                                           parse_planner(args.planner), args.threads);
+        if (print)
+          fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, "
+                     "median of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny,
+                     pair, times[2] / pair);
+      }
     }
-    fmt::print(stderr, "peak resident memory {}\n", format_bytes(peak_rss_bytes()));
+    const std::vector<double> peaks = all_values(static_cast<double>(peak_rss_bytes()));
+    std::string per_rank;
+    for (double b : peaks) per_rank += (per_rank.empty() ? "" : ", ") + format_bytes(static_cast<std::size_t>(b));
+    if (print) fmt::print(stderr, "peak resident memory {}{}\n", world().distributed() ? "per rank " : "", per_rank);
   }
 
-  // 3. Write: everything into the temporary file, then one rename.
-  {
-    H5File f = H5File::create(out.temp_path());
-    const std::vector<std::size_t> field_shape{sigma.rows, sigma.cols};
-    f.write("/phi", solver.phi(), field_shape);
-    f.write("/" + std::string(solver.accel_name(0)), solver.accel(0), field_shape);
-    f.write("/" + std::string(solver.accel_name(1)), solver.accel(1), field_shape);
+  // 3. Write, on rank 0: everything into the temporary file, then one rename. A slab-distributed field
+  // is gathered to rank 0 one at a time, so rank 0 holds one whole field beyond its slab.
+  std::unique_ptr<H5File> f;
+  on_root([&] { f = std::make_unique<H5File>(H5File::create(out->temp_path())); });
+  auto write_field = [&](const std::string& name, std::span<const double> local) {
+    on_every_rank([&] {
+      const std::vector<double> all = backend.row_distributed ? gather_field(local) : std::vector<double>{};
+      if (world().root()) f->write(name, backend.row_distributed ? std::span<const double>(all) : local, {shape[0], shape[1]});
+    });
+  };
+  write_field("/phi", solver.phi());
+  write_field("/" + std::string(solver.accel_name(0)), solver.accel(0));
+  write_field("/" + std::string(solver.accel_name(1)), solver.accel(1));
+  on_root([&] {
     if (!points.empty()) {
       std::vector<double> g(2 * points.size());
       for (std::size_t n = 0; n < points.size(); ++n) {
         g[2 * n] = g_at[n].x;
         g[2 * n + 1] = g_at[n].y;
       }
-      f.write("/phi_at", phi_at, {points.size()});
-      f.write("/g_at", g, {points.size(), 2});
+      f->write("/phi_at", phi_at, {points.size()});
+      f->write("/g_at", g, {points.size(), 2});
     }
-    backend.write_grid(f);
-    f.attribute("solver", std::string(solver.name()));
-    f.attribute("options", solver.options());
-    f.attribute("sampling", std::string(sampling_name(solver.sampling())));
-    f.attribute("planner", args.planner);
-    f.attribute("iterations", static_cast<std::int64_t>(report.iterations));
-    f.attribute("residual", report.residual);
-    f.attribute("converged", static_cast<std::int64_t>(report.converged ? 1 : 0));
-    f.attribute("seconds", report.seconds);
-    f.attribute("accel_seconds", accel_report.seconds);
-    f.attribute("setup_seconds", backend.setup_seconds);
-    f.attribute("mass", solver.loaded_mass());
-    write_attributes(f, collect_provenance(Fftw::resolve_threads(args.threads)));
-    f.close();
-  }
-  out.commit();
+    backend.write_grid(*f);
+    f->attribute("solver", std::string(solver.name()));
+    f->attribute("options", solver.options());
+    f->attribute("sampling", std::string(sampling_name(solver.sampling())));
+    f->attribute("planner", args.planner);
+    f->attribute("iterations", static_cast<std::int64_t>(report.iterations));
+    f->attribute("residual", report.residual);
+    f->attribute("converged", static_cast<std::int64_t>(report.converged ? 1 : 0));
+    f->attribute("seconds", report.seconds);
+    f->attribute("accel_seconds", accel_report.seconds);
+    f->attribute("setup_seconds", backend.setup_seconds);
+    f->attribute("mass", solver.loaded_mass());
+    write_attributes(*f, collect_provenance(Fftw::resolve_threads(args.threads), world().size));
+    f->close();
+    out->commit();
+  });
 }
 
 }  // namespace
@@ -267,7 +318,13 @@ void add_potential_command(CLI::App& app) {
   cmd->add_option("--sample", args->sample, "points file: /points [n][2]; adds /phi_at and /g_at");
   cmd->add_option("--softening", args->softening,
                   "Cartesian: softening length of the softened kernel; cylindrical: Phi read at z = softening");
-  cmd->add_flag("--verbose", args->verbose, "print the solve's phases (and, Cartesian, the bare FFTW pair time)");
+  cmd->add_flag("--verbose", args->verbose,
+                "print the solve's phases, a median of 5 Cartesian solves (serially against the bare FFTW pair) "
+                "and the peak resident memory (per rank under mpirun)");
+  cmd->add_option("--transform", args->transform,
+                  "distributed Cartesian transform: fftw-mpi (FFTW's own 2D MPI plans) or half (only the data-carrying "
+                  "half through each transpose); default fftw-mpi under mpirun with more than one rank; given with one "
+                  "rank it runs the distributed solver there too");
   auto* cart = "Cartesian grids";
   cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")
       ->capture_default_str()->group(cart);

@@ -37,6 +37,9 @@ class H5File {
   // float64 dataset of rank 1 / rank 2; throws InputError on missing dataset or wrong rank.
   std::vector<double> read_1d(const std::string& name) const;
   Array2D read_2d(const std::string& name) const;
+  // Only the rows [row0, row0 + rows) of a rank-2 dataset (what one rank of a slab decomposition
+  // loads); InputError as read_2d, and for rows outside the dataset.
+  Array2D read_rows(const std::string& name, std::size_t row0, std::size_t rows) const;
   void write(const std::string& name, std::span<const double> data, std::vector<std::size_t> shape);
   void write(const std::string& name, std::span<const std::int64_t> data, std::vector<std::size_t> shape);
 
