@@ -108,4 +108,13 @@ std::vector<double> gather_to_root(MPI_Comm comm, std::span<const double> local,
   return all;
 }
 
+std::vector<double> gather_to_all(MPI_Comm comm, std::span<const double> local) {
+  std::vector<double> all = gather_to_root(comm, local, 0);
+  unsigned long long n = all.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
+  all.resize(n);
+  MPI_Bcast(all.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm);
+  return all;
+}
+
 }  // namespace diskgrav

@@ -174,7 +174,7 @@ double median(std::vector<double> t) {
 // The part of a row every solver fills the same way, after its potential solve: names, resolution,
 // the accelerations (timed) and the errors against the reference.
 AccuracyRow measured_row(GravitySolver& solver, double setup_seconds, const AnalyticDisk& disk,
-                         const Reference& ref, int n, double h) {
+                         const Reference& ref, int n, double h, const Distribution& dist) {
   AccuracyRow row;
   row.solver = std::string(solver.name());
   row.disk = disk.name();
@@ -182,7 +182,11 @@ AccuracyRow measured_row(GravitySolver& solver, double setup_seconds, const Anal
   row.n = n;
   row.h = h;
   row.accel_seconds = solver.solve_accelerations().seconds;
-  row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
+  if (dist.whole)
+    row.err = measure_errors(dist.whole(solver, solver.phi()), dist.whole(solver, solver.accel(0)),
+                             dist.whole(solver, solver.accel(1)), ref);
+  else
+    row.err = measure_errors(solver.phi(), solver.accel(0), solver.accel(1), ref);
   row.setup_seconds = setup_seconds;
   return row;
 }
@@ -191,13 +195,24 @@ AccuracyRow measured_row(GravitySolver& solver, double setup_seconds, const Anal
 // seven while a solve is quick (noise dominates there), three beyond 0.1 s.
 AccuracyRow cartesian_row(const AnalyticDisk& disk, int n, const CartesianGrid& grid, const Reference& plain,
                           const Reference& ref, const KernelSpec& kernel, const AccuracyConfig& cfg) {
-  CartesianSolver solver(grid, {kernel, cfg.accel, cfg.threads, cfg.planner});
+  const CartesianOptions options{kernel, cfg.accel, cfg.threads, cfg.planner};
+  const Distribution& dist = cfg.distribution;
+  double setup_seconds = 0;
+  std::unique_ptr<GravitySolver> solver;
+  if (dist.cartesian) {
+    solver = dist.cartesian(grid, options, setup_seconds);
+  } else {
+    auto serial = std::make_unique<CartesianSolver>(grid, options);
+    setup_seconds = serial->setup_seconds();
+    solver = std::move(serial);
+  }
+  const std::vector<double>& sigma = solver->sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average;
   std::vector<double> times;
   while (times.size() < (times.empty() || times[0] < 0.1 ? 7u : 3u)) {
-    solver.load_grid(solver.sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average);
-    times.push_back(solver.solve().seconds);
+    solver->load_grid(dist.own ? dist.own(*solver, sigma) : std::span<const double>(sigma));
+    times.push_back(solver->solve().seconds);
   }
-  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hx);
+  AccuracyRow row = measured_row(*solver, setup_seconds, disk, ref, n, grid.hx, dist);
   row.kernel = std::string(kernel_name(kernel.kind));
   row.accel = std::string(accel_method_name(cfg.accel));
   row.grid = std::to_string(n) + "x" + std::to_string(n);
@@ -215,10 +230,11 @@ AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGr
   o.control.method = method;
   o.control.start = StartMode::cold;  // the cost of a solve without a previous step
   o.control.tol = cfg.tol;
+  o.exchange = cfg.distribution.exchange;  // the whole plane on every rank: nothing to pick or collect
   CylindricalSolver solver(grid, o);
   solver.load_grid(ref.sigma_average);
   const SolveReport report = solver.solve();
-  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hr);
+  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hr, {});
   row.kernel = fmt::format("{} o{}", solve_method_name(method), order);
   row.accel = "fd";
   row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);

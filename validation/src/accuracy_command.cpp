@@ -1,5 +1,6 @@
 // `diskgrav accuracy`: solvers against analytic disks over resolutions; prints the table and writes it
-// as JSON and Markdown with provenance.
+// as JSON and Markdown with provenance. Under mpirun with K > 1 ranks the distributed solvers run
+// (docs/mpi.md); rank 0 prints and writes.
 #include <fmt/format.h>
 
 #include <memory>
@@ -9,10 +10,35 @@
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/provenance.hpp"
+#include "world.hpp"
+#ifdef DISKGRAV_HAVE_MPI
+#include "diskgrav/mpi_cartesian_solver.hpp"
+#include "diskgrav/mpi_harmonic_exchange.hpp"
+#include "diskgrav/mpi_session.hpp"
+#endif
 
 namespace diskgrav {
 
 namespace {
+
+#ifdef DISKGRAV_HAVE_MPI
+// The harness over the ranks of MPI_COMM_WORLD: FFTW-MPI Cartesian slabs, harmonics over the ranks.
+Distribution world_distribution() {
+  Distribution d;
+  d.cartesian = [](const CartesianGrid& grid, const CartesianOptions& options, double& setup_seconds) {
+    auto solver = std::make_unique<MpiCartesianSolver>(grid, options, MPI_COMM_WORLD);
+    setup_seconds = solver->setup_seconds();
+    return std::unique_ptr<GravitySolver>(std::move(solver));
+  };
+  d.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
+  d.own = [](const GravitySolver& s, std::span<const double> whole) {
+    const auto& slab = dynamic_cast<const MpiCartesianSolver&>(s);
+    return whole.subspan(static_cast<std::size_t>(slab.row_begin()) * slab.grid().nx, slab.cell_count());
+  };
+  d.whole = [](const GravitySolver&, std::span<const double> local) { return gather_to_all(MPI_COMM_WORLD, local); };
+  return d;
+}
+#endif
 
 struct AccuracyArgs {
   std::string disks = "maclaurin,maclaurin32,uniform,gaussian,exponential,kuzmin,clumps";
@@ -44,21 +70,28 @@ void run_accuracy_command(const AccuracyArgs& args) {
   cfg.planner = parse_planner(args.planner);
   cfg.softening = args.softening;
   cfg.threads = args.threads;
+#ifdef DISKGRAV_HAVE_MPI
+  if (world().distributed()) cfg.distribution = world_distribution();
+#endif
   for (const auto& d : cfg.disks) (void)make_disk(d);           // unknown names fail now, not later
   for (const auto& k : cfg.kernels) (void)parse_kernel(k, cfg.softening);
   // Output folders checked before the (long) run.
   std::unique_ptr<AtomicOutput> json_out, md_out;
-  if (!args.json.empty()) json_out = std::make_unique<AtomicOutput>(args.json);
-  if (!args.markdown.empty()) md_out = std::make_unique<AtomicOutput>(args.markdown);
+  on_root([&] {
+    if (!args.json.empty()) json_out = std::make_unique<AtomicOutput>(args.json);
+    if (!args.markdown.empty()) md_out = std::make_unique<AtomicOutput>(args.markdown);
+  });
 
   const auto rows = run_accuracy(cfg, [](const AccuracyRow& r) {
-    fmt::print(stderr, "  {:<11} {:<12} {:<13} n={:<5} {:<14} Phi L2 {:.2e}  g p90 {:.2e}  solve {:.3f} s\n", r.solver,
+    if (world().root())
+      fmt::print(stderr, "  {:<11} {:<12} {:<13} n={:<5} {:<14} Phi L2 {:.2e}  g p90 {:.2e}  solve {:.3f} s\n", r.solver,
                r.disk, r.kernel, r.n, r.grid, r.err.phi_l2, r.err.g_p90, r.solve_seconds);
   });
   const std::string table = markdown_table(rows);
+  if (!world().root()) return;
   fmt::print("{}", table);
 
-  const Provenance prov = collect_provenance(Fftw::resolve_threads(cfg.threads));
+  const Provenance prov = collect_provenance(Fftw::resolve_threads(cfg.threads), world().size);
   if (json_out) {
     nlohmann::json doc{{"provenance", to_json(prov)},
                        {"config",

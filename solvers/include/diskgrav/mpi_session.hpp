@@ -48,5 +48,7 @@ void save_mpi_wisdom(MPI_Comm comm, Planner planner);
 // travel as MPI ints, so the whole field is limited to 2^31 - 1 values (46340^2 cells); all of it is
 // held by the root.
 std::vector<double> gather_to_root(MPI_Comm comm, std::span<const double> local, int root = 0);
+// The same on every rank (a gather to rank 0, then a broadcast of the whole).
+std::vector<double> gather_to_all(MPI_Comm comm, std::span<const double> local);
 
 }  // namespace diskgrav

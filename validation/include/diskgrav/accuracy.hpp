@@ -2,6 +2,7 @@
 // same cells, error statistics, observed orders between resolutions, and the result table.
 #pragma once
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -47,6 +48,18 @@ bool has_reference(const AnalyticDisk& disk, KernelKind kernel);
 ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
                           std::span<const double> gy, const Reference& ref);
 
+// How the harness runs distributed (diskgrav accuracy under mpirun; docs/mpi.md), as hooks so that this
+// library stays free of MPI. Empty: serial. The reference and the density are computed whole on every
+// rank; `own` picks a solver's own cells from a whole field, `whole` collects a solver's field from all
+// ranks onto every rank, so the error statistics and rows come out the same everywhere.
+struct Distribution {
+  std::function<std::unique_ptr<GravitySolver>(const CartesianGrid&, const CartesianOptions&, double& setup_seconds)>
+      cartesian;
+  std::shared_ptr<HarmonicExchange> exchange;  // the cylindrical solver's harmonics over the ranks
+  std::function<std::span<const double>(const GravitySolver&, std::span<const double>)> own;
+  std::function<std::vector<double>(const GravitySolver&, std::span<const double>)> whole;
+};
+
 struct AccuracyConfig {
   bool cartesian = true, cylindrical = false;  // which solvers
   int cylindrical_max_n = 256;                  // cylindrical rows only up to this matched n
@@ -60,6 +73,7 @@ struct AccuracyConfig {
   double softening = 0.02;  // for the `softened` kernel
   int threads = 0;
   Planner planner = Planner::measure;
+  Distribution distribution;
 };
 
 struct AccuracyRow {
