@@ -103,7 +103,7 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
   Backend b;
   if (world().distributed() || !args.transform.empty()) {
 #ifdef DISKGRAV_HAVE_MPI
-    const MpiTransform transform = parse_mpi_transform(args.transform.empty() ? "fftw-mpi" : args.transform);
+    const MpiTransform transform = parse_mpi_transform(args.transform.empty() ? "half" : args.transform);
     int started = 0;
     MPI_Initialized(&started);
     if (!started) throw InputError("--transform runs the distributed solver: start diskgrav with mpirun (-np 1 is fine)");
@@ -323,8 +323,8 @@ void add_potential_command(CLI::App& app) {
                 "and the peak resident memory (per rank under mpirun)");
   cmd->add_option("--transform", args->transform,
                   "distributed Cartesian transform: fftw-mpi (FFTW's own 2D MPI plans) or half (only the data-carrying "
-                  "half through each transpose); default fftw-mpi under mpirun with more than one rank; given with one "
-                  "rank it runs the distributed solver there too");
+                  "half through each transpose, measured faster: docs/mpi.md); default half under mpirun with more than "
+                  "one rank; given with one rank it runs the distributed solver there too");
   auto* cart = "Cartesian grids";
   cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")
       ->capture_default_str()->group(cart);

@@ -40,7 +40,7 @@ class MpiCartesianSolver final : public GravitySolver {
   // itself. Throws InputError (on every rank) for an invalid grid, more ranks than the grid has rows,
   // or buffers that would not fit in memory.
   MpiCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options, MPI_Comm comm,
-                     MpiTransform transform = MpiTransform::fftw_mpi);
+                     MpiTransform transform = MpiTransform::half);
   ~MpiCartesianSolver() override;
   MpiCartesianSolver(const MpiCartesianSolver&) = delete;
   MpiCartesianSolver& operator=(const MpiCartesianSolver&) = delete;
