@@ -203,25 +203,19 @@ void CartesianSolver::load_grid(std::span<const double> sigma) {
 }
 
 void CartesianSolver::deposit(const ParticleView& p) {
-  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
-    throw InputError("particle arrays x, y, m differ in length");
+  check_particle_arrays(p);
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   double* w = work_.data();
   for (std::size_t j = 0; j < ny; ++j) std::fill_n(w + padded(j, 0), nx, 0.0);
   const double inv_area = 1 / grid_.cell_area();
   for (std::size_t n = 0; n < p.m.size(); ++n) {
-    if (!std::isfinite(p.m[n]) || p.m[n] < 0)
-      throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
-    const auto s = cic_stencil(grid_, p.x[n], p.y[n]);
-    if (!s)
-      throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
-                       std::to_string(p.y[n]) + ") deposits mass outside the grid");
+    const CicStencil s = particle_stencil(grid_, p, n);
     const double q = p.m[n] * inv_area;
-    double* c = w + padded(s->j, s->i);
-    c[0] += q * s->w00();
-    c[1] += q * s->w10();
-    c[stride_] += q * s->w01();
-    c[stride_ + 1] += q * s->w11();
+    double* c = w + padded(s.j, s.i);
+    c[0] += q * s.w00();
+    c[1] += q * s.w10();
+    c[stride_] += q * s.w01();
+    c[stride_ + 1] += q * s.w11();
   }
   finish_load();
 }

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 
@@ -18,6 +21,21 @@ std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y
   // On the last centre line use the cell below with weight 1 on the upper neighbour.
   const int i = std::min(static_cast<int>(u), g.nx - 2), j = std::min(static_cast<int>(v), g.ny - 2);
   return CicStencil{i, j, u - i, v - j};
+}
+
+void check_particle_arrays(const ParticleView& p) {
+  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
+    throw InputError("particle arrays x, y, m differ in length");
+}
+
+CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::size_t n) {
+  if (!std::isfinite(p.m[n]) || p.m[n] < 0)
+    throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
+  const auto s = cic_stencil(g, p.x[n], p.y[n]);
+  if (!s)
+    throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
+                     std::to_string(p.y[n]) + ") deposits mass outside the grid");
+  return *s;
 }
 
 }  // namespace diskgrav

@@ -6,7 +6,6 @@
 #include <fftw3-mpi.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -20,14 +19,6 @@
 namespace diskgrav {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point& t) {
-  const auto now = Clock::now();
-  const double s = std::chrono::duration<double>(now - t).count();
-  t = now;
-  return s;
-}
-
 // Padded index p of 0 .. 2n - 1 folded onto the kernel's samples 0 .. n (the periodic extension of
 // Hockney's doubled domain, K(p) = K(p - 2n) for p > n), and the sign an odd kernel takes there.
 int fold(int p, int n) { return p <= n ? p : 2 * n - p; }
@@ -58,7 +49,7 @@ std::size_t MpiCartesianSolver::memory_bytes(const CartesianGrid& g, const Carte
 MpiCartesianSolver::MpiCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options, MPI_Comm comm,
                                        MpiTransform transform)
     : grid_(grid), options_(options), transform_(transform) {
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   MPI_Comm_dup(comm, &comm_);
   rank_ = mpi_rank(comm_);
   ranks_ = mpi_size(comm_);
@@ -87,7 +78,7 @@ MpiCartesianSolver::MpiCartesianSolver(const CartesianGrid& grid, const Cartesia
   phi_.assign(cells, 0.0);
   gx_.assign(cells, 0.0);
   gy_.assign(cells, 0.0);
-  setup_seconds_ = seconds_since(t);
+  setup_seconds_ = lap_seconds(t);
 }
 
 MpiCartesianSolver::~MpiCartesianSolver() {
@@ -256,25 +247,19 @@ void MpiCartesianSolver::load_grid(std::span<const double> sigma) {
 // Every rank sees every particle and adds the weights that fall in its own rows, in the particles'
 // order, so each cell's sum is the serial one bit for bit.
 void MpiCartesianSolver::deposit(const ParticleView& p) {
-  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
-    throw InputError("particle arrays x, y, m differ in length");
+  check_particle_arrays(p);
   double* w = work_.data();
   for (int r = 0; r < rows_; ++r) std::fill_n(w + row_offset(r), grid_.nx, 0.0);
   const double inv_area = 1 / grid_.cell_area();
   for (std::size_t n = 0; n < p.m.size(); ++n) {
-    if (!std::isfinite(p.m[n]) || p.m[n] < 0)
-      throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
-    const auto s = cic_stencil(grid_, p.x[n], p.y[n]);
-    if (!s)
-      throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
-                       std::to_string(p.y[n]) + ") deposits mass outside the grid");
+    const CicStencil s = particle_stencil(grid_, p, n);  // the same checks on every rank
     const double q = p.m[n] * inv_area;
     for (int dj = 0; dj < 2; ++dj) {
-      const int r = s->j + dj - row0_;
+      const int r = s.j + dj - row0_;
       if (r < 0 || r >= rows_) continue;
-      double* c = w + row_offset(r) + s->i;
-      c[0] += q * (dj ? s->w01() : s->w00());
-      c[1] += q * (dj ? s->w11() : s->w10());
+      double* c = w + row_offset(r) + s.i;
+      c[0] += q * (dj ? s.w01() : s.w00());
+      c[1] += q * (dj ? s.w11() : s.w10());
     }
   }
   finish_load();
@@ -364,9 +349,9 @@ void MpiCartesianSolver::agree(SolveReport& report, bool finite, const char* wha
 const SolveReport& MpiCartesianSolver::solve() {
   report_.clear();
   solved_ = false;
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   forward();
-  report_.add_phase("forward", seconds_since(t));
+  report_.add_phase("forward", lap_seconds(t));
   const bool keep = options_.accel == AccelMethod::kernel;
   fftw_complex* z = spectrum();
   fftw_complex* out = keep ? product_.complex() : z;
@@ -376,11 +361,11 @@ const SolveReport& MpiCartesianSolver::solve() {
     out[n][0] = z[n][0] * k[n];
     out[n][1] = z[n][1] * k[n];
   }
-  report_.add_phase("multiply", seconds_since(t));
+  report_.add_phase("multiply", lap_seconds(t));
   const double* rows = backward(keep ? product_ : transform_ == MpiTransform::fftw_mpi ? work_ : columns_);
-  report_.add_phase("inverse", seconds_since(t));
+  report_.add_phase("inverse", lap_seconds(t));
   const bool finite = extract(rows, phi_);
-  report_.add_phase("extract", seconds_since(t));
+  report_.add_phase("extract", lap_seconds(t));
   agree(report_, finite, "potential");
   solved_ = true;
   accel_report_.clear();
@@ -427,13 +412,13 @@ void MpiCartesianSolver::exchange_halo(const std::vector<double>& field, std::ve
 const SolveReport& MpiCartesianSolver::solve_accelerations() {
   if (!solved_) throw std::logic_error("solve_accelerations() before solve()");
   accel_report_.clear();
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   if (options_.accel == AccelMethod::finite_difference) {
     std::vector<double> halo;
     exchange_halo(phi_, halo);
-    accel_report_.add_phase("halo", seconds_since(t));
+    accel_report_.add_phase("halo", lap_seconds(t));
     difference_rows(grid_, halo.data(), std::max(0, row0_ - 2), row0_, row0_ + rows_, gx_.data(), gy_.data(), threads_);
-    accel_report_.add_phase("differences", seconds_since(t));
+    accel_report_.add_phase("differences", lap_seconds(t));
     agree(accel_report_, true, "acceleration");  // differences of a finite potential are finite
     return accel_report_;
   }
@@ -447,11 +432,11 @@ const SolveReport& MpiCartesianSolver::solve_accelerations() {
       out[n][0] = -im * k[n];
       out[n][1] = re * k[n];
     }
-    accel_report_.add_phase(component == 0 ? "multiply-x" : "multiply-y", seconds_since(t));
+    accel_report_.add_phase(component == 0 ? "multiply-x" : "multiply-y", lap_seconds(t));
     const double* rows = backward(product_);
-    accel_report_.add_phase(component == 0 ? "inverse-x" : "inverse-y", seconds_since(t));
+    accel_report_.add_phase(component == 0 ? "inverse-x" : "inverse-y", lap_seconds(t));
     finite = extract(rows, component == 0 ? gx_ : gy_) && finite;
-    accel_report_.add_phase(component == 0 ? "extract-x" : "extract-y", seconds_since(t));
+    accel_report_.add_phase(component == 0 ? "extract-x" : "extract-y", lap_seconds(t));
   }
   agree(accel_report_, finite, "acceleration");
   return accel_report_;

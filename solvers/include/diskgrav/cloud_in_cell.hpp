@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "diskgrav/gravity_solver.hpp"
 #include "diskgrav/grid.hpp"
 
 namespace diskgrav {
@@ -28,5 +29,11 @@ struct CicStencil {
 // The stencil of (x, y), or nothing if the point lies outside the rectangle spanned by the outermost
 // cell centres (its cloud would reach past the grid).
 std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y);
+
+// For a deposit: InputError unless the particle arrays x, y, m have one length.
+void check_particle_arrays(const ParticleView& p);
+// The stencil of particle n, after checking it: InputError for a non-finite or negative mass,
+// SolveError when its cloud would reach past the grid.
+CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::size_t n);
 
 }  // namespace diskgrav

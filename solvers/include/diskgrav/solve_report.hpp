@@ -2,10 +2,20 @@
 // Fixed capacity, owned by the solver and overwritten by each solve, so reporting allocates nothing.
 #pragma once
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <string_view>
 
 namespace diskgrav {
+
+using PhaseClock = std::chrono::steady_clock;
+// Seconds from t to now, and t moved on to now: the time of the phase just finished.
+inline double lap_seconds(PhaseClock::time_point& t) {
+  const auto now = PhaseClock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
 
 struct PhaseTime {
   std::string_view name;  // a literal such as "forward-fft"
