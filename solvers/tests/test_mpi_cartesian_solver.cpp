@@ -1,9 +1,10 @@
 // Distributed Cartesian solver at the rank count it is started with: equal to the serial solver to
 // 1e-12 (random and analytic densities, grids whose rows do not divide by the ranks, both transforms,
-// both acceleration methods, the particle pair), and the refusals: too many ranks, bad density on one
-// rank only (every rank gets the same error, none hangs).
+// both acceleration methods, the particle pair), the refusals: too many ranks, bad density on one
+// rank only (every rank gets the same error, none hangs), and wisdom kept per rank count.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <tuple>
 
@@ -171,6 +172,20 @@ TEST(MpiCartesian, BadDensityOnOneRankFailsEveryRank) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("(j=12, i=8)"), std::string::npos) << e.what();
   }
+}
+
+// Measured distributed plans leave their wisdom in the file of this rank count, "<wisdom>.mpi<K>", written
+// by rank 0 from every rank's gathered wisdom.
+TEST(MpiCartesian, WisdomIsKeptPerRankCount) {
+  const CartesianGrid grid{12, 10, 0, 0, 0.1, 0.1};
+  auto o = options_for(KernelKind::lattice, AccelMethod::finite_difference);
+  o.planner = Planner::measure;
+  const auto path = mpi_wisdom_path(MPI_COMM_WORLD);
+  EXPECT_NE(path.string().find(".mpi" + std::to_string(mpi_size(MPI_COMM_WORLD))), std::string::npos);
+  MpiCartesianSolver s(grid, o, MPI_COMM_WORLD, MpiTransform::half);
+  int exists = mpi_rank(MPI_COMM_WORLD) == 0 && std::filesystem::exists(path);
+  MPI_Bcast(&exists, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  EXPECT_TRUE(exists) << path;
 }
 
 }  // namespace
