@@ -374,7 +374,7 @@ const SolveReport& MpiCartesianSolver::solve() {
 
 // The rows within two of this rank's band, received from the ranks that own them (every rank knows
 // every band); this rank's own rows copied between. halo then holds rows max(0, row0_ - 2) on.
-void MpiCartesianSolver::exchange_halo(const std::vector<double>& field, std::vector<double>& halo) const {
+void MpiCartesianSolver::exchange_halo(const std::vector<double>& field, std::vector<double>& halo) {
   const int nx = grid_.nx, ny = grid_.ny;
   auto wanted = [&](int r, int side) {  // the rows rank r needs below (side 0) or above (side 1) its band
     const int lo = side == 0 ? std::max(0, rank_row0_[r] - 2) : rank_row0_[r] + rank_rows_[r];
@@ -383,9 +383,10 @@ void MpiCartesianSolver::exchange_halo(const std::vector<double>& field, std::ve
   };
   const int f0 = std::max(0, row0_ - 2);
   const int f1 = std::min(ny, row0_ + rows_ + 2);
-  halo.assign(static_cast<std::size_t>(std::max(0, f1 - f0)) * nx, 0.0);
+  halo.resize(static_cast<std::size_t>(std::max(0, f1 - f0)) * nx);  // sized once: the band does not change
   std::copy(field.begin(), field.end(), halo.begin() + static_cast<std::ptrdiff_t>(row0_ - f0) * nx);
-  std::vector<MPI_Request> requests;
+  std::vector<MPI_Request>& requests = requests_;
+  requests.clear();
   for (int r = 0; r < ranks_; ++r) {
     if (r == rank_) continue;
     for (int side = 0; side < 2; ++side) {
@@ -414,10 +415,9 @@ const SolveReport& MpiCartesianSolver::solve_accelerations() {
   accel_report_.clear();
   auto t = PhaseClock::now();
   if (options_.accel == AccelMethod::finite_difference) {
-    std::vector<double> halo;
-    exchange_halo(phi_, halo);
+    exchange_halo(phi_, halo_);
     accel_report_.add_phase("halo", lap_seconds(t));
-    difference_rows(grid_, halo.data(), std::max(0, row0_ - 2), row0_, row0_ + rows_, gx_.data(), gy_.data(), threads_);
+    difference_rows(grid_, halo_.data(), std::max(0, row0_ - 2), row0_, row0_ + rows_, gx_.data(), gy_.data(), threads_);
     accel_report_.add_phase("differences", lap_seconds(t));
     agree(accel_report_, true, "acceleration");  // differences of a finite potential are finite
     return accel_report_;

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "world.hpp"
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/provenance.hpp"
@@ -135,6 +136,8 @@ Runner prepare_boundary(const StabilityArgs& a) {
 }
 
 void run_stability_command(const StabilityArgs& a) {
+  // Every rank would run the same serial study and write the same files.
+  if (world().distributed()) throw InputError("diskgrav stability runs on one process; start it without mpirun");
   Runner run;
   std::string file;
   if (a.study == "omega")

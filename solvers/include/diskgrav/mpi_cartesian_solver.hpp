@@ -98,7 +98,8 @@ class MpiCartesianSolver final : public GravitySolver {
   // The phases' slowest-rank times and the finiteness of every rank's values, agreed on in one
   // MPI_Allreduce; throws SolveError on every rank when any rank saw a non-finite value.
   void agree(SolveReport& report, bool finite, const char* what) const;
-  void exchange_halo(const std::vector<double>& field, std::vector<double>& halo) const;
+  // field (this rank's rows) with the two rows beyond each edge from their owners, into halo.
+  void exchange_halo(const std::vector<double>& field, std::vector<double>& halo);
 
   CartesianGrid grid_;
   CartesianOptions options_;
@@ -118,6 +119,8 @@ class MpiCartesianSolver final : public GravitySolver {
   FftwPlan transpose_out_, transpose_in_;       // half: rows -> columns, columns -> rows
   FftwPlan columns_forward_, columns_backward_; // half: local c2c of the nkx_ columns, length 2ny
   std::vector<double> phi_, gx_, gy_;
+  std::vector<double> halo_;            // Phi with the halo rows, for the differences
+  std::vector<MPI_Request> requests_;   // the halo exchange's (kept, so a solve allocates nothing)
   double mass_ = 0;
   double setup_seconds_ = 0;
   bool solved_ = false;
