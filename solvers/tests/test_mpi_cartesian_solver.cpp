@@ -46,10 +46,13 @@ void expect_equal_fields(const MpiCartesianSolver& d, const CartesianSolver& ser
 using Case = std::tuple<MpiTransform, AccelMethod, KernelKind>;
 class EveryTransform : public ::testing::TestWithParam<Case> {};
 
-// 37 x 23 and 11 x 7 (prime row counts: no rank count above 1 divides them), hx != hy.
+// 37 x 23 and 11 x 7 (prime row counts: no rank count above 1 divides them), hx != hy; 9 x 5 and
+// 3 x 5, where FFTW's blocks leave a rank without rows (half, 4 ranks: 2, 2, 1, 0) or without spectral
+// columns (3 ranks: 2, 2, 0 of the 4).
 TEST_P(EveryTransform, RandomDensityEqualsSerial) {
   const auto [transform, accel, kernel] = GetParam();
-  for (const CartesianGrid grid : {CartesianGrid{37, 23, -1.3, -0.7, 0.07, 0.045}, CartesianGrid{11, 7, 0.2, -0.4, 0.1, 0.13}}) {
+  for (const CartesianGrid grid : {CartesianGrid{37, 23, -1.3, -0.7, 0.07, 0.045}, CartesianGrid{11, 7, 0.2, -0.4, 0.1, 0.13},
+                                   CartesianGrid{9, 5, 0, 0, 0.1, 0.1}, CartesianGrid{3, 5, 0, 0, 0.2, 0.1}}) {
     const auto o = options_for(kernel, accel);
     CartesianSolver serial(grid, o);
     MpiCartesianSolver distributed(grid, o, MPI_COMM_WORLD, transform);
