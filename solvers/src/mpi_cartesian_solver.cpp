@@ -48,20 +48,17 @@ std::size_t MpiCartesianSolver::memory_bytes(const CartesianGrid& g, const Carte
 
 MpiCartesianSolver::MpiCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options, MPI_Comm comm,
                                        MpiTransform transform)
-    : grid_(grid), options_(options), transform_(transform) {
+    : grid_(grid), options_(options), transform_(transform), communicator_(comm), comm_(communicator_.get()) {
   auto t = PhaseClock::now();
-  MPI_Comm_dup(comm, &comm_);
   rank_ = mpi_rank(comm_);
   ranks_ = mpi_size(comm_);
   // Every check depends only on arguments that are the same on every rank, so all ranks throw alike.
   grid_.validate();
   (void)parse_kernel(kernel_name(options_.kernel.kind), options_.kernel.softening);  // softening > 0
-  if (ranks_ > grid_.ny) {
-    MPI_Comm_free(&comm_);
+  if (ranks_ > grid_.ny)
     throw InputError(std::to_string(ranks_) + " ranks are more than the " + std::to_string(grid_.ny) +
                      " rows of the Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny) +
                      ": the slab decomposition needs at least one row per rank");
-  }
   require_memory(memory_bytes(grid_, options_, ranks_, transform_),
                  "one rank's slab of the Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny));
   threads_ = Fftw::resolve_threads(options_.threads);
@@ -79,10 +76,6 @@ MpiCartesianSolver::MpiCartesianSolver(const CartesianGrid& grid, const Cartesia
   gx_.assign(cells, 0.0);
   gy_.assign(cells, 0.0);
   setup_seconds_ = lap_seconds(t);
-}
-
-MpiCartesianSolver::~MpiCartesianSolver() {
-  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
 }
 
 std::string MpiCartesianSolver::options() const {

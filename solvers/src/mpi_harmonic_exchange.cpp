@@ -9,17 +9,12 @@
 
 namespace diskgrav {
 
-MpiHarmonicExchange::MpiHarmonicExchange(MPI_Comm comm) {
-  MPI_Comm_dup(comm, &comm_);
-  rank_ = mpi_rank(comm_);
-  size_ = mpi_size(comm_);
+MpiHarmonicExchange::MpiHarmonicExchange(MPI_Comm comm) : comm_(comm) {
+  rank_ = comm_.rank();
+  size_ = comm_.size();
   counts_.resize(size_);
   displs_.resize(size_);
   cursor_.resize(size_);
-}
-
-MpiHarmonicExchange::~MpiHarmonicExchange() {
-  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
 }
 
 void MpiHarmonicExchange::share(double* data, std::size_t width, const std::vector<int>& owner) {
@@ -37,7 +32,7 @@ void MpiHarmonicExchange::share(double* data, std::size_t width, const std::vect
   for (std::size_t m = 0; m < n; ++m)
     if (owner[m] == rank_) at = std::copy_n(data + m * width, width, send_.begin() + at) - send_.begin();
   MPI_Allgatherv(send_.data(), counts_[rank_], MPI_DOUBLE, receive_.data(), counts_.data(), displs_.data(), MPI_DOUBLE,
-                 comm_);
+                 comm_.get());
   // Rank p's records arrive at displs_[p] in m order: walk the owners once, a cursor per rank.
   std::copy(displs_.begin(), displs_.end(), cursor_.begin());
   for (std::size_t m = 0; m < n; ++m) {

@@ -27,6 +27,7 @@
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/gravity_solver.hpp"
+#include "diskgrav/mpi_session.hpp"
 
 namespace diskgrav {
 
@@ -41,9 +42,6 @@ class MpiCartesianSolver final : public GravitySolver {
   // or buffers that would not fit in memory.
   MpiCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options, MPI_Comm comm,
                      MpiTransform transform = MpiTransform::half);
-  ~MpiCartesianSolver() override;
-  MpiCartesianSolver(const MpiCartesianSolver&) = delete;
-  MpiCartesianSolver& operator=(const MpiCartesianSolver&) = delete;
 
   // Bytes one of `ranks` ranks holds (the largest slab), checked against available memory.
   static std::size_t memory_bytes(const CartesianGrid& grid, const CartesianOptions& options, int ranks,
@@ -104,7 +102,8 @@ class MpiCartesianSolver final : public GravitySolver {
   CartesianGrid grid_;
   CartesianOptions options_;
   MpiTransform transform_;
-  MPI_Comm comm_ = MPI_COMM_NULL;
+  Communicator communicator_;
+  MPI_Comm comm_;  // communicator_.get()
   int rank_ = 0, ranks_ = 1, threads_ = 1;
   std::size_t stride_ = 0;              // doubles per padded row: 2 (nx + 1)
   int row0_ = 0, rows_ = 0;             // physical rows owned

@@ -10,15 +10,13 @@
 #include <vector>
 
 #include "diskgrav/harmonic_exchange.hpp"
+#include "diskgrav/mpi_session.hpp"
 
 namespace diskgrav {
 
 class MpiHarmonicExchange final : public HarmonicExchange {
  public:
   explicit MpiHarmonicExchange(MPI_Comm comm);
-  ~MpiHarmonicExchange() override;
-  MpiHarmonicExchange(const MpiHarmonicExchange&) = delete;
-  MpiHarmonicExchange& operator=(const MpiHarmonicExchange&) = delete;
 
   int parts() const override { return size_; }
   int part() const override { return rank_; }
@@ -26,7 +24,7 @@ class MpiHarmonicExchange final : public HarmonicExchange {
   void share(double* data, std::size_t width, const std::vector<int>& owner) override;
 
  private:
-  MPI_Comm comm_ = MPI_COMM_NULL;
+  Communicator comm_;
   int rank_ = 0, size_ = 1;
   std::vector<double> send_, receive_;  // grown once to the largest record set, then reused
   std::vector<int> counts_, displs_, cursor_;

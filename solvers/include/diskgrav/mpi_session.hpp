@@ -30,6 +30,22 @@ class MpiSession {
 int mpi_rank(MPI_Comm comm);
 int mpi_size(MPI_Comm comm);
 
+// A duplicate of a communicator, owned (freed by the destructor, also when its owner's constructor
+// throws), so a solver's messages never mix with its caller's. Collective to create.
+class Communicator {
+ public:
+  explicit Communicator(MPI_Comm comm) { MPI_Comm_dup(comm, &comm_); }
+  ~Communicator() { MPI_Comm_free(&comm_); }
+  Communicator(const Communicator&) = delete;
+  Communicator& operator=(const Communicator&) = delete;
+  MPI_Comm get() const { return comm_; }
+  int rank() const { return mpi_rank(comm_); }
+  int size() const { return mpi_size(comm_); }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+};
+
 // Runs body on every rank of comm. If it threw on any rank, every rank throws the error of the lowest
 // failing rank, with its type (InputError, SolveError, else std::runtime_error) and message; so a
 // check that fails on one rank's data (a negative density in its rows) fails the whole run cleanly.
