@@ -59,8 +59,13 @@ MpiCartesianSolver::MpiCartesianSolver(const CartesianGrid& grid, const Cartesia
     throw InputError(std::to_string(ranks_) + " ranks are more than the " + std::to_string(grid_.ny) +
                      " rows of the Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny) +
                      ": the slab decomposition needs at least one row per rank");
-  require_memory(memory_bytes(grid_, options_, ranks_, transform_),
-                 "one rank's slab of the Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny));
+  // The ranks of one node share its memory; nodes may differ, so the verdict is shared.
+  const int node_ranks = ranks_on_node(comm_);
+  collectively(comm_, [&] {
+    require_memory(memory_bytes(grid_, options_, ranks_, transform_) * node_ranks,
+                   "the Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny) + " in " +
+                       std::to_string(node_ranks) + " slabs on this node");
+  });
   threads_ = Fftw::resolve_threads(options_.threads);
   stride_ = 2 * (static_cast<std::size_t>(grid_.nx) + 1);
   load_mpi_wisdom(comm_);

@@ -41,6 +41,14 @@ int mpi_size(MPI_Comm comm) {
   return s;
 }
 
+int ranks_on_node(MPI_Comm comm) {
+  MPI_Comm node;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  const int n = mpi_size(node);
+  MPI_Comm_free(&node);
+  return n;
+}
+
 void collectively(MPI_Comm comm, const std::function<void()>& body) {
   int kind = 0;  // 0 none, 1 InputError, 2 SolveError, 3 other
   std::string message;

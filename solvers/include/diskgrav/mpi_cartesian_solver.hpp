@@ -39,7 +39,7 @@ class MpiCartesianSolver final : public GravitySolver {
  public:
   // Collective. Plans the distributed transforms and computes the kernel spectra by the distributed r2c
   // itself. Throws InputError (on every rank) for an invalid grid, more ranks than the grid has rows,
-  // or buffers that would not fit in memory.
+  // or when the slabs of the ranks sharing a node would not fit in its available memory.
   MpiCartesianSolver(const CartesianGrid& grid, const CartesianOptions& options, MPI_Comm comm,
                      MpiTransform transform = MpiTransform::half);
 

@@ -29,6 +29,8 @@ class MpiSession {
 
 int mpi_rank(MPI_Comm comm);
 int mpi_size(MPI_Comm comm);
+// Ranks of comm that share this rank's node (and so its memory). Collective.
+int ranks_on_node(MPI_Comm comm);
 
 // A duplicate of a communicator, owned (freed by the destructor, also when its owner's constructor
 // throws), so a solver's messages never mix with its caller's. Collective to create.
