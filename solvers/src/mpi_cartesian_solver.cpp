@@ -96,29 +96,39 @@ std::string MpiCartesianSolver::options() const {
 // its slab of padded rows gives this rank's physical rows. half: the ny x (nx + 1) complex half
 // spectrum transposed by FFTW-MPI (pairs of doubles as its elements), with local row and column plans.
 void MpiCartesianSolver::plan_transforms(unsigned flags) {
+  Fftw::PlannerLock lock(threads_);
+  const bool ok = transform_ == MpiTransform::fftw_mpi ? plan_fftw_mpi(flags) : plan_half(flags);
+  // Whether every rank has its plans, agreed, so that all throw alike.
+  int all_ok = ok, every = 0;
+  MPI_Allreduce(&all_ok, &every, 1, MPI_INT, MPI_MIN, comm_);
+  if (!every)
+    throw InputError("FFTW could not plan the distributed transforms of the padded " + std::to_string(2 * grid_.nx) +
+                     " x " + std::to_string(2 * grid_.ny) + " grid (planner 'wisdom-only' without wisdom?)");
+}
+
+bool MpiCartesianSolver::plan_fftw_mpi(unsigned flags) {
+  const ptrdiff_t nx = grid_.nx, ny = grid_.ny, n0 = 2 * ny, n1 = 2 * nx, ncols = nx + 1;
+  ptrdiff_t ln0 = 0, l0 = 0, ln1 = 0, l1 = 0;
+  const ptrdiff_t alloc = fftw_mpi_local_size_2d_transposed(n0, ncols, comm_, &ln0, &l0, &ln1, &l1);
+  padded_rows_ = static_cast<int>(ln0);
+  padded_row0_ = static_cast<int>(l0);
+  row0_ = static_cast<int>(std::min(l0, ny));
+  rows_ = static_cast<int>(std::min(l0 + ln0, ny)) - row0_;
+  kx0_ = static_cast<int>(l1);
+  nkx_ = static_cast<int>(ln1);
+  work_ = FftwBuffer(2 * static_cast<std::size_t>(alloc));
+  if (options_.accel == AccelMethod::kernel) product_ = FftwBuffer(work_.size());
+  r2c_ = FftwPlan(fftw_mpi_plan_dft_r2c_2d(n0, n1, work_.data(), work_.complex(), comm_,
+                                           flags | FFTW_MPI_TRANSPOSED_OUT));
+  c2r_ = FftwPlan(fftw_mpi_plan_dft_c2r_2d(n0, n1, work_.complex(), work_.data(), comm_,
+                                           flags | FFTW_MPI_TRANSPOSED_IN));
+  return r2c_ && c2r_;
+}
+
+bool MpiCartesianSolver::plan_half(unsigned flags) {
   const ptrdiff_t nx = grid_.nx, ny = grid_.ny, n0 = 2 * ny, n1 = 2 * nx, ncols = nx + 1;
   ptrdiff_t ln0 = 0, l0 = 0, ln1 = 0, l1 = 0;
   const bool kernel_accel = options_.accel == AccelMethod::kernel;
-  Fftw::PlannerLock lock(threads_);
-  if (transform_ == MpiTransform::fftw_mpi) {
-    const ptrdiff_t alloc = fftw_mpi_local_size_2d_transposed(n0, ncols, comm_, &ln0, &l0, &ln1, &l1);
-    padded_rows_ = static_cast<int>(ln0);
-    padded_row0_ = static_cast<int>(l0);
-    row0_ = static_cast<int>(std::min(l0, ny));
-    rows_ = static_cast<int>(std::min(l0 + ln0, ny)) - row0_;
-    kx0_ = static_cast<int>(l1);
-    nkx_ = static_cast<int>(ln1);
-    work_ = FftwBuffer(2 * static_cast<std::size_t>(alloc));
-    if (kernel_accel) product_ = FftwBuffer(work_.size());
-    r2c_ = FftwPlan(fftw_mpi_plan_dft_r2c_2d(n0, n1, work_.data(), work_.complex(), comm_,
-                                             flags | FFTW_MPI_TRANSPOSED_OUT));
-    c2r_ = FftwPlan(fftw_mpi_plan_dft_c2r_2d(n0, n1, work_.complex(), work_.data(), comm_,
-                                             flags | FFTW_MPI_TRANSPOSED_IN));
-    if (!r2c_ || !c2r_)
-      throw InputError("FFTW could not plan the distributed " + std::to_string(n1) + " x " + std::to_string(n0) +
-                       " transforms (planner 'wisdom-only' without wisdom?)");
-    return;
-  }
   const ptrdiff_t shape[2] = {ny, ncols};
   const ptrdiff_t alloc = fftw_mpi_local_size_many_transposed(2, shape, 2, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK,
                                                               comm_, &ln0, &l0, &ln1, &l1);
@@ -150,11 +160,7 @@ void MpiCartesianSolver::plan_transforms(unsigned flags) {
                                                     FFTW_BACKWARD, flags));
     ok = ok && columns_forward_ && columns_backward_;
   }
-  int all_ok = ok, every = 0;
-  MPI_Allreduce(&all_ok, &every, 1, MPI_INT, MPI_MIN, comm_);
-  if (!every)
-    throw InputError("FFTW could not plan the distributed half-spectrum transforms of the " + std::to_string(n1) +
-                     " x " + std::to_string(n0) + " grid (planner 'wisdom-only' without wisdom?)");
+  return ok;
 }
 
 // The kernel spectra in the transposed layout, by FFTW-MPI's distributed r2c of the padded kernel

@@ -83,6 +83,9 @@ class MpiCartesianSolver final : public GravitySolver {
  private:
   std::size_t row_offset(int local_row) const { return static_cast<std::size_t>(local_row) * stride_; }
   void plan_transforms(unsigned flags);
+  // Each transform's buffers and plans (within plan_transforms); false if a plan failed.
+  bool plan_fftw_mpi(unsigned flags);
+  bool plan_half(unsigned flags);
   void compute_kernel_spectra();
   void finish_load();
   // The charge spectrum in the transposed layout (nkx_ columns of 2ny complex values).
