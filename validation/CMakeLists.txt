@@ -36,6 +36,12 @@ if(DISKGRAV_TESTS)
     # `mpirun -np K diskgrav potential` against the serial run, and its refusals.
     diskgrav_add_mpi_test(cli_potential_mpi RANKS 1 2 3 4
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_mpi.py $<TARGET_FILE:diskgrav> @MPIRUN@)
+    # The performance model regenerates from the committed timings (into the build folder).
+    add_test(NAME mpi_model_from_committed_timings
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mpi-model
+                     ${PROJECT_SOURCE_DIR}/results/scaling/mpi_timings.json ${CMAKE_CURRENT_BINARY_DIR}/mpi_model)
+    set_tests_properties(mpi_model_from_committed_timings PROPERTIES TIMEOUT 30
+                         PASS_REGULAR_EXPRESSION "16384\\^2 cells on 256 processes")
   endif()
 endif()
 if(DISKGRAV_TESTS)
