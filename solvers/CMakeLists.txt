@@ -7,12 +7,24 @@ diskgrav_library(diskgrav_solvers solvers
   src/green_kernel.cpp
   src/cloud_in_cell.cpp
   src/cartesian_solver.cpp
+  src/cartesian_differences.cpp
+  src/harmonic_exchange.cpp
   src/cylindrical_cic.cpp
   src/multipole_boundary.cpp
   src/cylindrical_solver.cpp
   src/memory.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
+
+# Distributed memory (docs/mpi.md): the FFTW-MPI Cartesian solver, harmonics over ranks, the MPI session.
+if(DISKGRAV_MPI)
+  diskgrav_library(diskgrav_mpi mpi
+    src/mpi_session.cpp
+    src/mpi_cartesian_solver.cpp
+    src/mpi_harmonic_exchange.cpp
+  )
+  target_link_libraries(diskgrav_mpi PUBLIC diskgrav_solvers MPI::MPI_CXX ${FFTW3_MPI_LIBRARY} PRIVATE fmt::fmt)
+endif()
 
 diskgrav_library(diskgrav_io io
   src/h5_file.cpp
@@ -36,4 +48,16 @@ if(DISKGRAV_TESTS)
   diskgrav_add_gtest(io_tests
     SOURCES tests/test_io.cpp
     LIBS diskgrav_io diskgrav_solvers)
+endif()
+
+if(DISKGRAV_TESTS AND DISKGRAV_MPI)
+  # Distributed solvers at 1 to 4 ranks, each against the serial one in the same process.
+  diskgrav_add_mpi_gtest(mpi_cartesian_tests
+    SOURCES tests/test_mpi_cartesian_solver.cpp
+    LIBS diskgrav_solvers diskgrav_validation
+    RANKS 1 2 3 4)
+  diskgrav_add_mpi_gtest(mpi_cylindrical_tests
+    SOURCES tests/test_mpi_cylindrical_solver.cpp
+    LIBS diskgrav_solvers diskgrav_validation
+    RANKS 1 2 3 4)
 endif()

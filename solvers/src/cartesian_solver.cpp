@@ -14,6 +14,7 @@
 #include <cmath>
 #include <string>
 
+#include "diskgrav/cartesian_differences.hpp"
 #include "diskgrav/cloud_in_cell.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/memory.hpp"
@@ -239,25 +240,19 @@ void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
 
 template <class Real>
 void BasicCartesianSolver<Real>::deposit(const ParticleView& p) {
-  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
-    throw InputError("particle arrays x, y, m differ in length");
+  check_particle_arrays(p);
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   Real* w = work_.data();
   for (std::size_t j = 0; j < ny; ++j) std::fill_n(w + padded(j, 0), nx, Real(0));
   const double inv_area = 1 / grid_.cell_area();
   for (std::size_t n = 0; n < p.m.size(); ++n) {
-    if (!std::isfinite(p.m[n]) || p.m[n] < 0)
-      throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
-    const auto s = cic_stencil(grid_, p.x[n], p.y[n]);
-    if (!s)
-      throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
-                       std::to_string(p.y[n]) + ") deposits mass outside the grid");
+    const CicStencil s = particle_stencil(grid_, p, n);
     const double q = p.m[n] * inv_area;
-    Real* c = w + padded(s->j, s->i);
-    c[0] += q * s->w00();
-    c[1] += q * s->w10();
-    c[stride_] += q * s->w01();
-    c[stride_ + 1] += q * s->w11();
+    Real* c = w + padded(s.j, s.i);
+    c[0] += q * s.w00();
+    c[1] += q * s.w10();
+    c[stride_] += q * s.w01();
+    c[stride_ + 1] += q * s.w11();
   }
   finish_load();
 }
@@ -404,7 +399,7 @@ const SolveReport& BasicCartesianSolver<Real>::solve_accelerations() {
   auto t = Clock::now();
   bool finite = true;
   if (options_.accel == AccelMethod::finite_difference) {
-    differentiate_phi();
+    difference_rows(grid_, phi_.data(), 0, 0, grid_.ny, gx_.data(), gy_.data(), threads_);
     accel_report_.add_phase("differences", seconds_since(t));
   } else {
     Real* out = product_.data();
@@ -421,28 +416,6 @@ const SolveReport& BasicCartesianSolver<Real>::solve_accelerations() {
   }
   if (!finite) throw SolveError("Cartesian solve produced a non-finite acceleration");
   return accel_report_;
-}
-
-// g = -grad Phi by second-order differences: central inside, one-sided three-point at the edges.
-template <class Real>
-void BasicCartesianSolver<Real>::differentiate_phi() {
-  const int nx = grid_.nx, ny = grid_.ny;
-  const double ax = -0.5 / grid_.hx, ay = -0.5 / grid_.hy;
-  const double* f = phi_.data();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    const std::size_t r = static_cast<std::size_t>(j) * nx;
-    for (int i = 0; i < nx; ++i) {
-      const std::size_t c = r + i;
-      gx_[c] = ax * (i == 0        ? -3 * f[c] + 4 * f[c + 1] - f[c + 2]
-                     : i == nx - 1 ? 3 * f[c] - 4 * f[c - 1] + f[c - 2]
-                                   : f[c + 1] - f[c - 1]);
-      const std::size_t up = nx, up2 = 2 * static_cast<std::size_t>(nx);
-      gy_[c] = ay * (j == 0        ? -3 * f[c] + 4 * f[c + up] - f[c + up2]
-                     : j == ny - 1 ? 3 * f[c] - 4 * f[c - up] + f[c - up2]
-                                   : f[c + up] - f[c - up]);
-    }
-  }
 }
 
 template <class Real>

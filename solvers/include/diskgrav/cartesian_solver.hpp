@@ -99,7 +99,6 @@ class BasicCartesianSolver final : public GravitySolver {
   void potential_columns(Real* out) const;
   void force_columns(int component, Real* out) const;
   void extract(const Real* from, std::vector<double>& to, bool& finite) const;
-  void differentiate_phi();
 
   CartesianGrid grid_;
   CartesianOptions options_;

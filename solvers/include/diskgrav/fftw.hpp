@@ -100,6 +100,8 @@ class BasicFftwPlan {
   void execute_c2r(complex_type* in, Real* out) const { Api::execute_c2r(plan_.get(), in, out); }
   void execute_dft(complex_type* in, complex_type* out) const { Api::execute_dft(plan_.get(), in, out); }
   explicit operator bool() const { return plan_ != nullptr; }
+  // The plan itself, for the execute functions of FFTW's MPI interface.
+  fftw_plan get() const { return plan_.get(); }
 
  private:
   struct Destroy {
@@ -130,6 +132,8 @@ class Fftw {
   // Saves the accumulated wisdom atomically if planning with `planner` added to it (FFTW_ESTIMATE
   // plans measure nothing and are not worth a file).
   static void save_wisdom(Planner planner);
+  // The same into another file (distributed plans keep one file per rank count).
+  static void save_wisdom(Planner planner, const std::filesystem::path& path);
   static std::string version();
 };
 
