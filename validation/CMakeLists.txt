@@ -20,6 +20,7 @@ target_compile_options(diskgrav PRIVATE -Wall -Wextra)
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(validation_tests
     SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp tests/test_stability.cpp
+            tests/test_accuracy_warm.cpp
     LIBS diskgrav_validation diskgrav_solvers)
   # The command line end to end: bad inputs, atomic output, an independent direct sum.
   add_test(NAME cli_bad_input

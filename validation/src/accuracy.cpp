@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "diskgrav/error.hpp"
+#include "diskgrav/stability.hpp"
 
 namespace diskgrav {
 
@@ -158,7 +159,8 @@ namespace {
 void set_orders(AccuracyRow& row, const std::vector<AccuracyRow>& rows) {
   row.order_phi = row.order_g = std::numeric_limits<double>::quiet_NaN();
   for (auto it = rows.rbegin(); it != rows.rend(); ++it)
-    if (it->solver == row.solver && it->disk == row.disk && it->kernel == row.kernel && it->n < row.n) {
+    if (it->solver == row.solver && it->disk == row.disk && it->kernel == row.kernel && it->start == row.start &&
+        it->budget == row.budget && it->n < row.n) {
       const double ratio = std::log2(static_cast<double>(row.n) / it->n);
       row.order_phi = order(it->err.phi_l2, row.err.phi_l2) / ratio;
       row.order_g = order(it->err.g_p90, row.err.g_p90) / ratio;
@@ -205,9 +207,7 @@ AccuracyRow cartesian_row(const AnalyticDisk& disk, int n, const CartesianGrid& 
   return row;
 }
 
-// One cylindrical row: a cold solve of the matched grid to the tolerance, or the direct method.
-AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
-                            SolveMethod method, int order, const AccuracyConfig& cfg) {
+CylindricalOptions cylindrical_options(SolveMethod method, int order, const AccuracyConfig& cfg) {
   CylindricalOptions o;
   o.threads = cfg.threads;
   o.planner = cfg.planner;
@@ -215,16 +215,50 @@ AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGr
   o.control.method = method;
   o.control.start = StartMode::cold;  // the cost of a solve without a previous step
   o.control.tol = cfg.tol;
-  CylindricalSolver solver(grid, o);
-  solver.load_grid(ref.sigma_average);
-  const SolveReport report = solver.solve();
-  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, grid.hr);
+  return o;
+}
+
+// A cylindrical row from the solve just made (its report) against `ref`.
+AccuracyRow cylindrical_measured(CylindricalSolver& solver, const SolveReport& report, const AnalyticDisk& disk,
+                                 int n, const Reference& ref, SolveMethod method, int order) {
+  const long iterations = report.iterations;
+  const double seconds = report.seconds;
+  AccuracyRow row = measured_row(solver, solver.setup_seconds(), disk, ref, n, solver.grid().hr);
   row.kernel = fmt::format("{} o{}", solve_method_name(method), order);
   row.accel = "fd";
-  row.grid = fmt::format("{}x{}x{}", grid.nr, grid.nphi, solver.domain().nz);
-  row.iterations = report.iterations;
-  row.solve_seconds = report.seconds;
+  row.grid = fmt::format("{}x{}x{}", solver.grid().nr, solver.grid().nphi, solver.domain().nz);
+  row.iterations = iterations;
+  row.solve_seconds = seconds;
   return row;
+}
+
+// One cylindrical row: a cold solve of the matched grid to the tolerance, or the direct method.
+AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
+                            SolveMethod method, int order, const AccuracyConfig& cfg) {
+  CylindricalSolver solver(grid, cylindrical_options(method, order, cfg));
+  solver.load_grid(ref.sigma_average);
+  AccuracyRow row = cylindrical_measured(solver, solver.solve(), disk, n, ref, method, order);
+  if (method == SolveMethod::sor) row.start = "cold";
+  return row;
+}
+
+// The warm rows of one multipole order: per budget, the converged solution of the density (`ref`'s) is
+// the previous step (stability.hpp's prime_warm_start: the direct method, the limit of SOR to the
+// tolerance), the density turned by cfg.warm_rotation (`turned`'s) is loaded and SOR runs exactly
+// `budget` sweeps per harmonic from it. Errors against the turned disk's reference, time the SOR solve.
+std::vector<AccuracyRow> warm_rows(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
+                                   const Reference& turned, int order, const AccuracyConfig& cfg) {
+  CylindricalSolver solver(grid, cylindrical_options(SolveMethod::sor, order, cfg));
+  std::vector<AccuracyRow> rows;
+  for (long budget : cfg.warm_iterations) {
+    prime_warm_start(solver, ref.sigma_average, turned.sigma_average);
+    const SolveReport& report = solve_sor_warm(solver, cfg.tol, budget, solver.control().max_iter);
+    AccuracyRow row = cylindrical_measured(solver, report, disk, n, turned, SolveMethod::sor, order);
+    row.start = "warm";
+    row.budget = budget;
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace
@@ -243,6 +277,9 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
   }
   for (int n : cfg.ns)
     if (n < 8) throw InputError("resolution n = " + std::to_string(n) + " is below 8");
+  for (long b : cfg.warm_iterations)
+    if (b < 1) throw InputError("warm budget " + std::to_string(b) + " must be at least 1 sweep");
+  if (!std::isfinite(cfg.warm_rotation)) throw InputError("the warm rotation must be finite");
   std::vector<AccuracyRow> rows;
   std::map<int, double> pair_seconds;
   auto finish = [&](AccuracyRow row, const AnalyticDisk& disk) {
@@ -272,10 +309,20 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
         const Reference ref = reference_on(*disk, grid);
         for (SolveMethod method : methods)
           for (int order : cfg.multipole_orders) finish(cylindrical_row(*disk, n, grid, ref, method, order, cfg), *disk);
+        if (!cfg.warm_iterations.empty()) {
+          const auto turned_disk = rotated_disk(*disk, cfg.warm_rotation);
+          const Reference turned = reference_on(*turned_disk, grid);
+          for (int order : cfg.multipole_orders)
+            for (const AccuracyRow& row : warm_rows(*disk, n, grid, ref, turned, order, cfg)) finish(row, *disk);
+        }
       }
     }
   }
   return rows;
+}
+
+std::string method_label(const AccuracyRow& row) {
+  return row.start == "warm" ? fmt::format("{} warm {}", row.kernel, row.budget) : row.kernel;
 }
 
 std::string markdown_table(const std::vector<AccuracyRow>& rows) {
@@ -287,7 +334,7 @@ std::string markdown_table(const std::vector<AccuracyRow>& rows) {
   for (const auto& r : rows)
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.3g} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} "
                      "| {} | {} | {} | {:.3f} | {:.3f} | {} |\n",
-                     r.solver, r.disk, r.kernel, r.sampling, r.accel, r.n, r.grid, r.h, r.err.phi_l2, r.err.phi_max,
+                     r.solver, r.disk, method_label(r), r.sampling, r.accel, r.n, r.grid, r.h, r.err.phi_l2, r.err.phi_max,
                      r.err.g_p50, r.err.g_p90, r.err.g_p99, r.err.g_max, ord(r.order_phi), ord(r.order_g),
                      r.iterations, r.solve_seconds, r.accel_seconds,
                      r.fftw_pair_seconds > 0 ? fmt::format("{:.2f}", r.solve_seconds / r.fftw_pair_seconds) : "");
@@ -306,7 +353,9 @@ nlohmann::json to_json(const std::vector<AccuracyRow>& rows) {
                    {"order_phi", num(r.order_phi)}, {"order_g90", num(r.order_g)},
                    {"solve_seconds", r.solve_seconds}, {"accel_seconds", r.accel_seconds},
                    {"setup_seconds", r.setup_seconds}, {"fftw_pair_seconds", r.fftw_pair_seconds},
-                   {"mass_outside_grid", r.mass_outside}});
+                   {"mass_outside_grid", r.mass_outside},
+                   {"start", r.start.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.start)},
+                   {"budget", r.budget > 0 ? nlohmann::json(r.budget) : nlohmann::json(nullptr)}});
   return out;
 }
 

@@ -2,6 +2,7 @@
 // as JSON and Markdown with provenance.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <memory>
 
 #include "commands.hpp"
@@ -20,6 +21,8 @@ struct AccuracyArgs {
   std::string methods = "sor,direct", multipole_orders = "2";
   int cylindrical_max_n = 256;
   double tol = 1e-8;
+  std::string warm_iterations;  // empty: no warm rows
+  double warm_rotation = 0.01;
   std::string json, markdown;
   double softening = 0.02;
   int threads = 0;
@@ -37,6 +40,9 @@ void run_accuracy_command(const AccuracyArgs& args) {
   for (const auto& m : cfg.methods) (void)parse_solve_method(m);
   if (!(args.tol > 0)) throw InputError("--tol must be positive");
   cfg.tol = args.tol;
+  if (!args.warm_iterations.empty()) cfg.warm_iterations = parse_numbers<long>("--warm-iterations", args.warm_iterations, 1);
+  if (!std::isfinite(args.warm_rotation)) throw InputError("--warm-rotation must be finite");
+  cfg.warm_rotation = args.warm_rotation;
   cfg.disks = split_list(args.disks, disk_names());
   cfg.kernels = split_list(args.kernels, kernel_names());
   cfg.ns = parse_numbers<int>("--n", args.ns, 8);
@@ -53,7 +59,7 @@ void run_accuracy_command(const AccuracyArgs& args) {
 
   const auto rows = run_accuracy(cfg, [](const AccuracyRow& r) {
     fmt::print(stderr, "  {:<11} {:<12} {:<13} n={:<5} {:<14} Phi L2 {:.2e}  g p90 {:.2e}  solve {:.3f} s\n", r.solver,
-               r.disk, r.kernel, r.n, r.grid, r.err.phi_l2, r.err.g_p90, r.solve_seconds);
+               r.disk, method_label(r), r.n, r.grid, r.err.phi_l2, r.err.g_p90, r.solve_seconds);
   });
   const std::string table = markdown_table(rows);
   fmt::print("{}", table);
@@ -63,7 +69,8 @@ void run_accuracy_command(const AccuracyArgs& args) {
     nlohmann::json doc{{"provenance", to_json(prov)},
                        {"config",
                         {{"solver", args.solver}, {"methods", cfg.methods}, {"multipole_orders", cfg.multipole_orders}, {"tol", cfg.tol},
-                         {"cylindrical_max_n", cfg.cylindrical_max_n}, {"disks", cfg.disks}, {"kernels", cfg.kernels}, {"n", cfg.ns},
+                         {"cylindrical_max_n", cfg.cylindrical_max_n},
+                         {"warm_iterations", cfg.warm_iterations}, {"warm_rotation", cfg.warm_rotation}, {"disks", cfg.disks}, {"kernels", cfg.kernels}, {"n", cfg.ns},
                          {"accel", args.accel}, {"planner", args.planner}, {"softening", cfg.softening}}},
                        {"rows", to_json(rows)}};
     write_text_atomically(json_out->final_path(), doc.dump(1) + "\n");
@@ -80,6 +87,11 @@ void run_accuracy_command(const AccuracyArgs& args) {
           "resolutions; times in wall seconds (solve = potential only; cylindrical: a cold start to the "
           "tolerance). Cylindrical rows use the grid matched to the Cartesian n: hr = h, radius twice the disk "
           "radius, nphi the power of two nearest 2 pi r_disk / h, nz = nr.\n\n";
+    if (!cfg.warm_iterations.empty())
+      md += fmt::format("Rows `sor oN warm K` (--warm-iterations {}): the density turned rigidly by {} rad, solved by SOR "
+                        "from the converged solution of the unturned density with exactly K sweeps per harmonic, "
+                        "against the turned disk's exact potential; solve s is that SOR solve alone.\n\n",
+                        args.warm_iterations, cfg.warm_rotation);
     md += table;
     write_text_atomically(md_out->final_path(), md);
   }
@@ -101,6 +113,10 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--tol", args->tol, "cylindrical SOR tolerance (relative residual)")->capture_default_str();
   cmd->add_option("--cylindrical-max-n", args->cylindrical_max_n,
                   "largest matched n for cylindrical rows (cost grows as nr nz nphi)")->capture_default_str();
+  cmd->add_option("--warm-iterations", args->warm_iterations,
+                  "cylindrical warm rows: SOR sweep budgets (comma-separated) after the density turns by --warm-rotation");
+  cmd->add_option("--warm-rotation", args->warm_rotation, "rigid rotation (rad) before the warm solves")
+      ->capture_default_str();
   cmd->add_option("--accel", args->accel, "fd or kernel")->capture_default_str();
   cmd->add_option("--softening", args->softening, "softening length of the softened kernel")->capture_default_str();
   cmd->add_option("--planner", args->planner, "FFTW planner")->capture_default_str();

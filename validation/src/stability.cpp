@@ -113,30 +113,29 @@ class GaussianClump final : public AnalyticDisk {
   double sigma_u_, s_u_;
 };
 
-// A base disk turned by `rotation` (counter-clockwise) plus clumps: what the density becomes between two
-// solves. Sector averages of the turned base are its own over the shifted angles, so they stay exact.
+// A base disk turned by `rotation` (counter-clockwise; analytic_disk.hpp's rotated_disk) plus clumps:
+// what the density becomes between two solves.
 class ChangedDisk final : public AnalyticDisk {
  public:
   ChangedDisk(std::string name, const AnalyticDisk& base, double rotation, const AnalyticDisk& unit,
               std::span<const Clump> clumps)
-      : name_(std::move(name)), base_(base), rot_(rotation), c_(std::cos(rotation)), s_(std::sin(rotation)) {
+      : name_(std::move(name)), turned_(rotated_disk(base, rotation)), rot_(rotation) {
     for (const Clump& c : clumps) clumps_.push_back(std::make_unique<GaussianClump>(unit, c));
   }
 
   std::string name() const override { return name_; }
   double sigma(double x, double y) const override {
-    double v = base_.sigma(c_ * x + s_ * y, -s_ * x + c_ * y);
+    double v = turned_->sigma(x, y);
     for (const auto& c : clumps_) v += c->sigma(x, y);
     return v;
   }
   double phi(double x, double y) const override {
-    double v = base_.phi(c_ * x + s_ * y, -s_ * x + c_ * y);
+    double v = turned_->phi(x, y);
     for (const auto& c : clumps_) v += c->phi(x, y);
     return v;
   }
   Vec2 accel(double x, double y) const override {
-    const Vec2 b = base_.accel(c_ * x + s_ * y, -s_ * x + c_ * y);
-    Vec2 g{c_ * b.x - s_ * b.y, s_ * b.x + c_ * b.y};
+    Vec2 g = turned_->accel(x, y);
     for (const auto& c : clumps_) {
       const Vec2 k = c->accel(x, y);
       g.x += k.x;
@@ -145,37 +144,36 @@ class ChangedDisk final : public AnalyticDisk {
     return g;
   }
   double mass() const override {
-    double m = base_.mass();
+    double m = turned_->mass();
     for (const auto& c : clumps_) m += c->mass();
     return m;
   }
   double support_radius() const override { return INFINITY; }
-  double extent() const override { return base_.extent(); }
-  double mass_outside_extent() const override { return base_.mass_outside_extent(); }
+  double extent() const override { return turned_->extent(); }
+  double mass_outside_extent() const override { return turned_->mass_outside_extent(); }
   bool smooth() const override { return false; }
   std::string description() const override {
-    std::string d = base_.description();
-    if (rot_ != 0) d += fmt::format(", turned by {:.6g} rad", rot_);
+    std::string d = turned_->description();
     for (const auto& c : clumps_) d += " + " + c->description();
     return d;
   }
   double cell_average(double xa, double xb, double ya, double yb) const override {
     // A turned base has no exact rectangle average of its own: adaptive cubature of the whole sigma.
     if (rot_ != 0) return AnalyticDisk::cell_average(xa, xb, ya, yb);
-    double v = base_.cell_average(xa, xb, ya, yb);
+    double v = turned_->cell_average(xa, xb, ya, yb);
     for (const auto& c : clumps_) v += c->cell_average(xa, xb, ya, yb);
     return v;
   }
   double sector_average(double ra, double rb, double pa, double pb) const override {
-    double v = base_.sector_average(ra, rb, pa - rot_, pb - rot_);
+    double v = turned_->sector_average(ra, rb, pa, pb);
     for (const auto& c : clumps_) v += c->sector_average(ra, rb, pa, pb);
     return v;
   }
 
  private:
   std::string name_;
-  const AnalyticDisk& base_;
-  double rot_, c_, s_;
+  std::unique_ptr<AnalyticDisk> turned_;
+  double rot_;
   std::vector<std::unique_ptr<GaussianClump>> clumps_;
 };
 
@@ -491,6 +489,22 @@ OmegaStudy run_omega_study(const OmegaConfig& cfg, const std::function<void(cons
 
 // ---- warm-start ----
 
+void prime_warm_start(CylindricalSolver& solver, std::span<const double> before, std::span<const double> after) {
+  SolveControl c = solver.control();
+  c.method = SolveMethod::direct;
+  c.start = StartMode::warm;
+  c.budget = 0;
+  solver.set_control(c);
+  solver.load_grid(before);
+  solver.solve();
+  solver.load_grid(after);
+}
+
+const SolveReport& solve_sor_warm(CylindricalSolver& solver, double tol, long budget, long max_iter) {
+  solver.set_control({SolveMethod::sor, StartMode::warm, tol, max_iter, budget});
+  return solver.solve();
+}
+
 std::vector<std::string> warm_start_case_names() { return {"rotate-cell", "rotate-0.01", "grow-clump", "new-clumps"}; }
 
 void WarmStartConfig::validate() const {
@@ -538,18 +552,13 @@ class WarmStartRun {
   // density loaded; cold: the state forgotten. Either way the next SOR solve starts "warm" from it.
   void prime(StartMode start) {
     if (start == StartMode::warm) {
-      solver_.set_control({SolveMethod::direct, StartMode::warm, 1e-8, cfg_.max_iter, 0});
-      solver_.load_grid(before_);
-      solver_.solve();
+      prime_warm_start(solver_, before_, after_);
     } else {
       solver_.reset_solution();
+      solver_.load_grid(after_);
     }
-    solver_.load_grid(after_);
   }
-  const SolveReport& sor(double tol, long budget) {
-    solver_.set_control({SolveMethod::sor, StartMode::warm, tol, cfg_.max_iter, budget});
-    return solver_.solve();
-  }
+  const SolveReport& sor(double tol, long budget) { return solve_sor_warm(solver_, tol, budget, cfg_.max_iter); }
   double error() const { return plane_error(solver_.grid(), solver_.phi(), reference_).l2; }
 
   StartResult run(StartMode start, std::vector<double>& sweep_seconds) {

@@ -53,6 +53,11 @@ struct AccuracyConfig {
   std::vector<std::string> methods{"sor", "direct"};  // cylindrical methods (SOR: cold, to tol)
   std::vector<int> multipole_orders{2};               // cylindrical boundary orders (2: MacCullagh)
   double tol = 1e-8;
+  // Warm rows (cylindrical SOR, per multipole order): the density turned rigidly by warm_rotation
+  // radians and solved from the converged solution of the unturned one with exactly each of these
+  // sweep budgets per harmonic, against the turned disk's exact potential. Empty: no warm rows.
+  std::vector<long> warm_iterations;
+  double warm_rotation = 0.01;
   std::vector<std::string> disks;
   std::vector<std::string> kernels;
   std::vector<int> ns;
@@ -68,6 +73,8 @@ struct AccuracyRow {
   int n = 0;                              // Cartesian n; cylindrical rows: the matched n
   std::string grid;                       // "256x256" or "nr x nphi x nz"
   long iterations = 0;                    // cylindrical SOR sweeps over all harmonics
+  std::string start;                      // cylindrical SOR: "cold" (from zero) or "warm"; else empty
+  long budget = 0;                        // warm rows: SOR sweeps per harmonic (0: to the tolerance)
   double h = 0;
   ErrorStats err;
   double order_phi = 0, order_g = 0;  // log2 of the error ratio to the previous n (NaN for the first)
@@ -80,6 +87,8 @@ struct AccuracyRow {
 // off-plane potential). `progress` gets one line per finished row.
 std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& config,
                                       const std::function<void(const AccuracyRow&)>& progress = {});
+// The kernel / method column: the kernel, plus "warm N" for a warm row of budget N.
+std::string method_label(const AccuracyRow& row);
 std::string markdown_table(const std::vector<AccuracyRow>& rows);
 nlohmann::json to_json(const std::vector<AccuracyRow>& rows);
 

@@ -49,4 +49,12 @@ std::vector<std::string> disk_names();
 // Throws InputError naming the unknown disk and listing the known ones.
 std::unique_ptr<AnalyticDisk> make_disk(std::string_view name);
 
+// `base` turned counter-clockwise by `rotation` radians about the origin, exactly: sigma, Phi (also off
+// the plane) and g of the base at the turned-back point, g turned forward. Sector averages are the
+// base's over the shifted angles (exact); rectangle averages by the default adaptive cubature (the
+// base's own when rotation is 0). Name, mass, support radius, extent and smoothness are the base's; so
+// is mass_outside_extent(), exact for an axisymmetric base and otherwise the unturned disk's. `base`
+// must outlive the result.
+std::unique_ptr<AnalyticDisk> rotated_disk(const AnalyticDisk& base, double rotation);
+
 }  // namespace diskgrav

@@ -47,6 +47,15 @@ PlaneError plane_error(const CylindricalGrid& g, std::span<const double> a, std:
 // reference_on(disk, CylindricalGrid) the studies need, without its sector averages (seconds per grid).
 std::vector<double> exact_on_plane(const AnalyticDisk& disk, const CylindricalGrid& g);
 
+// The warm start of a time step whose density changed (PAPER.md 2.1): `before` solved exactly (the
+// direct method: the converged solution of the previous step), then `after` loaded, so that the next
+// solve with StartMode::warm starts from that solution. Shared by the warm-start study and the accuracy
+// harness's warm rows.
+void prime_warm_start(CylindricalSolver& solver, std::span<const double> before, std::span<const double> after);
+// An SOR solve from the solver's current state (StartMode::warm): to `tol`, or exactly `budget` sweeps
+// per harmonic when budget > 0 (then it never fails).
+const SolveReport& solve_sor_warm(CylindricalSolver& solver, double tol, long budget, long max_iter);
+
 // ---- omega: sweeps to tolerance versus the over-relaxation factor, per harmonic ----
 
 struct OmegaConfig {
