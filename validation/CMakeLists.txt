@@ -27,7 +27,12 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.py $<TARGET_FILE:diskgrav>)
   add_test(NAME cli_potential_equals_direct_sum
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
-  set_tests_properties(cli_bad_input cli_potential_equals_direct_sum PROPERTIES TIMEOUT 120)
+  # scripts/scipy_convolve.py's scipy.signal.fftconvolve equals `diskgrav potential --kernel paper` (no timing asserted).
+  add_test(NAME scipy_fftconvolve_equals_cartesian_paper
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/scipy_convolve.py --n 32,48 --repeats 1
+                   --diskgrav $<TARGET_FILE:diskgrav>)
+  set_tests_properties(cli_bad_input cli_potential_equals_direct_sum scipy_fftconvolve_equals_cartesian_paper
+                       PROPERTIES TIMEOUT 120)
 endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
