@@ -18,7 +18,6 @@ Usage: plot_pareto.py accuracy.json OUTDIR
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 
@@ -27,6 +26,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from results_io import ROOT, git_commit, write_atomically  # noqa: E402
+
 FORCE = "g_p90"
 FORCE_TEXT = ("g_p90: the 90th percentile of |g - g_exact| / |g_exact| over the cells inside the disk "
               "(infinite disks: within half the extent of the origin)")
@@ -34,7 +35,6 @@ METRICS = {"phi": ("phi_l2", "relative L2 error of Phi"), "force": (FORCE, "forc
 PHI_LEVELS = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
 FORCE_LEVELS = [1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5]
 NOISE = 1.5  # timings within this factor of the fastest count as tied (shared 2-core machine)
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def precision(r):
@@ -78,25 +78,6 @@ def style(key, cart_colors):
     return dict(color=shade, marker="^", ls=":", ms=5, lw=1.4)
 
 
-def git_commit():
-    try:
-        c = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True).stdout.strip()
-        return c + ("-dirty" if dirty else "")
-    except OSError:
-        return "unknown"
-
-
-def write_atomically(path, data, binary=False):
-    tmp = os.path.join(os.path.dirname(path), "." + os.path.basename(path) + ".tmp")
-    with open(tmp, "wb" if binary else "w") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
 def point(r):
     return {"n": r["n"], "grid": r.get("grid", ""), "seconds": r["solve_seconds"], "phi_l2": r["phi_l2"],
             FORCE: r[FORCE], "iterations": r.get("iterations", 0), "setup_seconds": r.get("setup_seconds")}
@@ -110,10 +91,6 @@ def front(points, metric):
             out.append(p)
             best = p[metric]
     return out
-
-
-def fmt_point(p, metric):
-    return f"{p['label']} n = {p['n']} ({p['seconds']:.2g} s, {p[metric]:.1e})"
 
 
 def main():

@@ -35,7 +35,8 @@ import numpy as np
 import scipy
 import scipy.signal
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from results_io import ROOT, git_commit, write_atomically
+
 SOLVER = "scipy.signal.fftconvolve"
 
 
@@ -91,16 +92,6 @@ def one_size(n, repeats):
     return phi, float(np.median(times)), peak
 
 
-def git_commit():
-    try:
-        c = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True).stdout.strip()
-        return c + ("-dirty" if dirty else "")
-    except OSError:
-        return "unknown"
-
-
 def cpu_model():
     try:
         for line in open("/proc/cpuinfo"):
@@ -109,16 +100,6 @@ def cpu_model():
     except OSError:
         pass
     return platform.processor()
-
-
-def write_atomically(path, text):
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 def main():
