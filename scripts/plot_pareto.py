@@ -219,6 +219,7 @@ def main():
                 "cylindrical: one solve; warm: the budgeted SOR solve alone)",
            "phi_metric": "phi_l2: ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells of the solver's own grid",
            "force_metric": FORCE, "force_metric_definition": FORCE_TEXT, "precisions": precisions,
+           "mass_outside_grid": {d: max((r.get("mass_outside_grid") or 0) for r in rows if r["disk"] == d) for d in disks},
            "series": series, "fronts": fronts, "fastest_per_level": winners, "warm": warm}
     write_atomically(os.path.join(outdir, "pareto.json"), json.dumps(out, indent=1) + "\n")
     write_atomically(os.path.join(outdir, "summary.md"), summary(out, disks))
@@ -287,7 +288,10 @@ def summary(out, disks):
     L.append("")
     for disk in disks:
         w = out["fastest_per_level"][disk]
-        L.append(f"- **{disk}** — Phi: {ranges(w['phi'], 'Phi L2')}.  Force: {ranges(w['force'], FORCE)}.")
+        cut = out["mass_outside_grid"].get(disk, 0) or 0
+        note = (f" (The disk is infinite: {cut:.1e} of its mass lies outside the grid, which bounds every solver's "
+                f"Phi error against the untruncated disk's potential from below.)" if cut > 1e-6 else "")
+        L.append(f"- **{disk}** — Phi: {ranges(w['phi'], 'Phi L2')}.  Force: {ranges(w['force'], FORCE)}.{note}")
     L.append("")
     # Where the cylindrical solver stands.
     lines = []

@@ -31,8 +31,12 @@ if(DISKGRAV_TESTS)
   add_test(NAME scipy_fftconvolve_equals_cartesian_paper
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/scipy_convolve.py --n 32,48 --repeats 1
                    --diskgrav $<TARGET_FILE:diskgrav>)
+  # scripts/plot_pareto.py's series, winners per accuracy level, fronts and summary on hand-made rows.
+  add_test(NAME plot_pareto_on_known_rows
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/plot_pareto_test.py
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_pareto.py)
   set_tests_properties(cli_bad_input cli_potential_equals_direct_sum scipy_fftconvolve_equals_cartesian_paper
-                       PROPERTIES TIMEOUT 120)
+                       plot_pareto_on_known_rows PROPERTIES TIMEOUT 120)
 endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
