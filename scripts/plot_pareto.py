@@ -154,10 +154,39 @@ def main():
         plt.close(fig)
         os.replace(tmp, path)
 
+    # Warm rows against their cold / direct rows on the same grid.
+    warm = []
+    for disk in disks:
+        for r in rows:
+            if r["disk"] == disk and r.get("start") == "warm":
+                cold = next((c for c in rows if c["disk"] == disk and c["n"] == r["n"] and c.get("start") == "cold"
+                             and c["kernel"] == r["kernel"]), None)
+                direct = next((c for c in rows if c["disk"] == disk and c["n"] == r["n"]
+                               and c["kernel"] == r["kernel"].replace("sor", "direct")), None)
+                # The fastest Cartesian solve at least as accurate in both Phi and force.
+                cart = [c for c in rows if c["disk"] == disk and c["solver"] == "cartesian"
+                        and c["phi_l2"] <= r["phi_l2"] and c[FORCE] is not None and r[FORCE] is not None
+                        and c[FORCE] <= r[FORCE]]
+                best = min(cart, key=lambda c: c["solve_seconds"]) if cart else None
+                warm.append({"disk": disk, "n": r["n"], "grid": r["grid"], "budget": r["budget"],
+                             "cartesian_as_accurate": best and {"label": label(series_key(best), precisions),
+                                                                "n": best["n"], "seconds": best["solve_seconds"],
+                                                                "phi_l2": best["phi_l2"], FORCE: best[FORCE]},
+                             "seconds": r["solve_seconds"], "phi_l2": r["phi_l2"], FORCE: r[FORCE],
+                             "cold_seconds": cold and cold["solve_seconds"], "cold_phi_l2": cold and cold["phi_l2"],
+                             "cold_" + FORCE: cold and cold[FORCE],
+                             "direct_seconds": direct and direct["solve_seconds"],
+                             "direct_phi_l2": direct and direct["phi_l2"], "direct_" + FORCE: direct and direct[FORCE]})
+
     # ---- fronts and winners ----
+    # Disks whose warm solves start converged (a rigid turn of an axisymmetric disk changes nothing):
+    # their warm rows measure k sweeps at the discretisation error, not a time step, and stay out of
+    # the fronts and winner tables (they are drawn).
+    converged = converged_warm_disks(warm)
     fronts, winners = {}, {}
     for disk in disks:
-        pts = [dict(p, label=s["label"], solver=s["solver"]) for s in series if s["disk"] == disk for p in s["points"]]
+        pts = [dict(p, label=s["label"], solver=s["solver"]) for s in series if s["disk"] == disk
+               and not (disk in converged and (s["mode"] or "").startswith("warm")) for p in s["points"]]
         fronts[disk], winners[disk] = {}, {}
         for name, (metric, _) in METRICS.items():
             fronts[disk][name] = [{"label": p["label"], "n": p["n"], "seconds": p["seconds"], metric: p[metric]}
@@ -186,30 +215,6 @@ def main():
                               "fastest_cartesian": brief(best_cart), "fastest_cylindrical": brief(best_cyl)})
             winners[disk][name] = table
 
-    # Warm rows against their cold / direct rows on the same grid.
-    warm = []
-    for disk in disks:
-        for r in rows:
-            if r["disk"] == disk and r.get("start") == "warm":
-                cold = next((c for c in rows if c["disk"] == disk and c["n"] == r["n"] and c.get("start") == "cold"
-                             and c["kernel"] == r["kernel"]), None)
-                direct = next((c for c in rows if c["disk"] == disk and c["n"] == r["n"]
-                               and c["kernel"] == r["kernel"].replace("sor", "direct")), None)
-                # The fastest Cartesian solve at least as accurate in both Phi and force.
-                cart = [c for c in rows if c["disk"] == disk and c["solver"] == "cartesian"
-                        and c["phi_l2"] <= r["phi_l2"] and c[FORCE] is not None and r[FORCE] is not None
-                        and c[FORCE] <= r[FORCE]]
-                best = min(cart, key=lambda c: c["solve_seconds"]) if cart else None
-                warm.append({"disk": disk, "n": r["n"], "grid": r["grid"], "budget": r["budget"],
-                             "cartesian_as_accurate": best and {"label": label(series_key(best), precisions),
-                                                                "n": best["n"], "seconds": best["solve_seconds"],
-                                                                "phi_l2": best["phi_l2"], FORCE: best[FORCE]},
-                             "seconds": r["solve_seconds"], "phi_l2": r["phi_l2"], FORCE: r[FORCE],
-                             "cold_seconds": cold and cold["solve_seconds"], "cold_phi_l2": cold and cold["phi_l2"],
-                             "cold_" + FORCE: cold and cold[FORCE],
-                             "direct_seconds": direct and direct["solve_seconds"],
-                             "direct_phi_l2": direct and direct["phi_l2"], "direct_" + FORCE: direct and direct[FORCE]})
-
     out = {"provenance": prov,
            "generated_by": {"script": "scripts/plot_pareto.py", "source": os.path.relpath(os.path.abspath(src), ROOT),
                             "git_commit": git_commit(),
@@ -220,6 +225,7 @@ def main():
            "phi_metric": "phi_l2: ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells of the solver's own grid",
            "force_metric": FORCE, "force_metric_definition": FORCE_TEXT, "precisions": precisions,
            "mass_outside_grid": {d: max((r.get("mass_outside_grid") or 0) for r in rows if r["disk"] == d) for d in disks},
+           "warm_starts_converged": converged,
            "series": series, "fronts": fronts, "fastest_per_level": winners, "warm": warm}
     write_atomically(os.path.join(outdir, "pareto.json"), json.dumps(out, indent=1) + "\n")
     write_atomically(os.path.join(outdir, "summary.md"), summary(out, disks))
@@ -349,22 +355,34 @@ def row_md(t, metric):
     return "| " + " | ".join(cells) + " |"
 
 
+def warm_differences(warm):
+    """Per disk: the largest relative difference of a warm row's Phi and force errors from the direct solve's."""
+    out = {}
+    for w in warm:
+        if w["direct_phi_l2"] and w["direct_" + FORCE]:
+            d = max(abs(w["phi_l2"] - w["direct_phi_l2"]) / w["direct_phi_l2"],
+                    abs(w[FORCE] - w["direct_" + FORCE]) / w["direct_" + FORCE])
+            out[w["disk"]] = max(out.get(w["disk"], 0.0), d)
+    return out
+
+
+def converged_warm_disks(warm):
+    return [d for d, v in warm_differences(warm).items() if v < 1e-6]
+
+
 def warm_text(warm):
     if not warm:
         return "No warm rows in the data."
     L = []
-    axis = {}
-    for w in warm:
-        if w["direct_phi_l2"]:
-            d = abs(w["phi_l2"] - w["direct_phi_l2"]) / w["direct_phi_l2"]
-            axis.setdefault(w["disk"], []).append(d)
-    still = [d for d, v in axis.items() if max(v) < 1e-6]
+    diffs = warm_differences(warm)
+    still = converged_warm_disks(warm)
     if still:
         L.append(f"For the axisymmetric disks ({', '.join(still)}) a rigid turn changes nothing: the warm solve starts "
-                 f"converged, and every warm row's Phi error equals the direct solve's on the same grid (largest "
-                 f"relative difference {max(max(axis[d]) for d in still):.1e}). Their warm lines therefore show only the "
-                 f"cost of k sweeps over all harmonics at the discretisation error, not a real time step; "
-                 f"the meaningful case is the non-axisymmetric `clumps` disk.")
+                 f"converged, and every warm row's Phi and force errors equal the direct solve's on the same grid "
+                 f"(largest relative difference {max(diffs[d] for d in still):.1e}). Their warm lines therefore show "
+                 f"only the cost of k sweeps over all harmonics at the discretisation error, not a real time step; "
+                 f"they are drawn but left out of the fronts and the tables above. The meaningful case is the "
+                 f"non-axisymmetric `clumps` disk.")
         L.append("")
     L.append("| disk | n | grid | budget | warm s | warm Phi L2 | warm g_p90 | cold s | cold Phi L2 | cold g_p90 | "
              "warm s / cold s | fastest Cartesian as accurate in both | its s |")
