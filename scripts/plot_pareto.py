@@ -58,7 +58,8 @@ def label(key, precisions):
     solver, kernel, prec, m = key
     text = f"cartesian {kernel}" if solver == "cartesian" else f"cylindrical {kernel}" + (
         f" {m}" if m and m != "direct" else "")
-    if len(precisions) > 1 or prec != "double":
+    # The precision of the transforms where the data has several (the cylindrical solver is double only).
+    if prec != "double" or (len(precisions) > 1 and solver == "cartesian"):
         text += f" ({prec})"
     return text
 
@@ -225,10 +226,31 @@ def main():
            "phi_metric": "phi_l2: ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells of the solver's own grid",
            "force_metric": FORCE, "force_metric_definition": FORCE_TEXT, "precisions": precisions,
            "mass_outside_grid": {d: max((r.get("mass_outside_grid") or 0) for r in rows if r["disk"] == d) for d in disks},
-           "warm_starts_converged": converged,
+           "warm_starts_converged": converged, "single_vs_double": single_vs_double(rows),
            "series": series, "fronts": fronts, "fastest_per_level": winners, "warm": warm}
     write_atomically(os.path.join(outdir, "pareto.json"), json.dumps(out, indent=1) + "\n")
     write_atomically(os.path.join(outdir, "summary.md"), summary(out, disks))
+
+
+def headline(out, disks):
+    """A few levels per disk in one table: the fastest configuration and how much slower the fastest
+    cylindrical one is."""
+    L = ["| disk | Phi L2 <= 1e-3 | Phi L2 <= 1e-5 | g_p90 <= 1e-2 | g_p90 <= 1e-3 |", "|---|---|---|---|---|"]
+    for disk in disks:
+        cells = []
+        for name, level in (("phi", 1e-3), ("phi", 1e-5), ("force", 1e-2), ("force", 1e-3)):
+            t = next((t for t in out["fastest_per_level"][disk][name] if abs(t["level"] - level) < 1e-9 * level), None)
+            f = t and t["fastest"]
+            if not f:
+                cells.append("none reaches it")
+                continue
+            c = t["fastest_cylindrical"]
+            cyl = (f"; cylindrical: {c['label'].replace('cylindrical ', '')} n = {c['n']}, "
+                   f"{c['seconds'] / f['seconds']:.0f}x slower" if c and c is not f and c["label"] != f["label"] else
+                   "" if c else "; no cylindrical point")
+            cells.append(f"{f['label']} n = {f['n']} ({f['seconds']:.2g} s){cyl}")
+        L.append(f"| {disk} | " + " | ".join(cells) + " |")
+    return "\n".join(L)
 
 
 def ranges(table, metric_name):
@@ -238,8 +260,10 @@ def ranges(table, metric_name):
         w = t["fastest"]
         who = None
         if w:
-            tied = sorted({x["label"] for x in t["within_noise"]})
-            who = w["label"] + (f"; tied within {NOISE:g}x: {', '.join(tied)}" if tied else "")
+            ties = t["within_noise"]
+            names = sorted({x["label"].replace(" (double)", "").replace(" (single)", "").replace("cartesian ", "")
+                            for x in ties})
+            who = w["label"] + (f"; {len(ties)} more within {NOISE:g}x: {', '.join(names)}" if ties else "")
         if cur and cur[0] == who:
             cur[2].append(t)
         else:
@@ -287,6 +311,8 @@ def summary(out, disks):
              f"between points are within that noise; the orders of magnitude between solvers are not.")
     L.append("")
     L.append("## Who wins, from the data")
+    L.append("")
+    L.append(headline(out, disks))
     L.append("")
     L.append("The fastest measured configuration (any solver, kernel, precision, mode, resolution) whose error is at "
              f"or below each level; configurations whose time is within {NOISE:g}x of it are named as tied (all "
@@ -339,11 +365,59 @@ def summary(out, disks):
         L.append("Pareto front (Phi): " + " → ".join(f"{p['label']} {p['n']} ({p['seconds']:.2g} s, {p['phi_l2']:.1e})"
                                                     for p in fr) + ".")
         L.append("")
+    if "single" in out["precisions"]:
+        L.append("## Single precision (Cartesian)")
+        L.append("")
+        L.append(single_text(out["single_vs_double"]))
+        L.append("")
     L.append("## Warm starts (the paper's time-step iteration)")
     L.append("")
     L.append(warm_text(out["warm"]))
     L.append("")
     return "\n".join(L) + "\n"
+
+
+def single_vs_double(rows):
+    """Cartesian rows paired by disk, kernel and n across the two precisions."""
+    pairs = []
+    key = lambda r: (r["disk"], r["kernel"], r["n"])  # noqa: E731
+    double = {key(r): r for r in rows if r["solver"] == "cartesian" and precision(r) == "double"}
+    for r in rows:
+        d = double.get(key(r))
+        if r["solver"] == "cartesian" and precision(r) == "single" and d:
+            pairs.append({"disk": r["disk"], "kernel": r["kernel"], "n": r["n"],
+                          "single_seconds": r["solve_seconds"], "double_seconds": d["solve_seconds"],
+                          "single_phi_l2": r["phi_l2"], "double_phi_l2": d["phi_l2"],
+                          "single_" + FORCE: r[FORCE], "double_" + FORCE: d[FORCE]})
+    return pairs
+
+
+def single_text(pairs):
+    if not pairs:
+        return "No single-precision rows in the data."
+    med = lambda v: sorted(v)[len(v) // 2]  # noqa: E731
+    L = ["| n | median single / double solve time | range | pairs |", "|---:|---:|---|---:|"]
+    for n in sorted({p["n"] for p in pairs}):
+        v = [p["single_seconds"] / p["double_seconds"] for p in pairs if p["n"] == n]
+        L.append(f"| {n} | {med(v):.2f} | {min(v):.2f} - {max(v):.2f} | {len(v)} |")
+    L.append("")
+    L.append("| disk | lowest single Phi L2 (kernel, n) | lowest double Phi L2 | largest single / double Phi L2 at n <= 256 |")
+    L.append("|---|---|---:|---:|")
+    for disk in dict.fromkeys(p["disk"] for p in pairs):
+        ps = [p for p in pairs if p["disk"] == disk]
+        best = min(ps, key=lambda p: p["single_phi_l2"])
+        coarse = [p["single_phi_l2"] / p["double_phi_l2"] for p in ps if p["n"] <= 256]
+        L.append(f"| {disk} | {best['single_phi_l2']:.1e} ({best['kernel']}, {best['n']}) | "
+                 f"{min(p['double_phi_l2'] for p in ps):.1e} | {max(coarse):.2f} |" if coarse else "")
+    L.append("")
+    lo_single = min(p["single_phi_l2"] for p in pairs)
+    lo_double = min(p["double_phi_l2"] for p in pairs)
+    same = sum(1 for p in pairs if p["single_phi_l2"] <= 1.05 * p["double_phi_l2"])
+    L.append(f"Single precision halves the memory of the transforms. In {same} of {len(pairs)} pairs its Phi error is "
+             f"within 5 % of double's (the discretisation error dominates); its round-off sets a floor: the lowest "
+             f"single-precision Phi L2 on any disk is {lo_single:.1e}, against {lo_double:.1e} in double. The tables "
+             f"above choose between the precisions point by point; the time ratios are as noisy as the machine.")
+    return "\n".join(L)
 
 
 def row_md(t, metric):

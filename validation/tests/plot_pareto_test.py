@@ -57,8 +57,7 @@ for f in ("pareto.json", "pareto_phi.png", "pareto_force.png", "summary.md"):
 out = json.load(open(os.path.join(tmp, "pareto.json")))
 labels = {s["label"] for s in out["series"] if s["disk"] == "clumps"}
 want = {"cartesian lattice (double)", "cartesian lattice (single)", "cartesian paper (double)",
-        "cylindrical sor o2 cold (double)", "cylindrical direct o2 (double)", "cylindrical sor o2 warm 1 (double)",
-        "cylindrical sor o2 warm 15 (double)"}
+        "cylindrical sor o2 cold", "cylindrical direct o2", "cylindrical sor o2 warm 1", "cylindrical sor o2 warm 15"}
 if labels != want:
     failures.append(f"series labels {sorted(labels)} != {sorted(want)}")
 
@@ -76,14 +75,14 @@ t = level("clumps", "phi", 1e-4)
 if (t["fastest"]["label"], t["fastest"]["n"]) != ("cartesian lattice (double)", 128) or t["fastest_cylindrical"]:
     failures.append(f"Phi <= 1e-4: {t}")
 t = level("clumps", "force", 1e-3)
-if t["fastest"]["label"] != "cylindrical direct o2 (double)" or t["fastest_cartesian"] is not None:
+if t["fastest"]["label"] != "cylindrical direct o2" or t["fastest_cartesian"] is not None:
     failures.append(f"force <= 1e-3: {t}")
 front = [(p["label"], p["n"]) for p in out["fronts"]["clumps"]["phi"]]
 if front != [("cartesian lattice (single)", 64), ("cartesian lattice (double)", 64), ("cartesian lattice (single)", 128),
              ("cartesian lattice (double)", 128)]:
     failures.append(f"Phi front {front}")
 md = open(os.path.join(tmp, "summary.md")).read()
-for text in ("**cartesian lattice (single)**", "cylindrical direct o2 (double) n = 64",
+for text in ("**cartesian lattice (single)**", "cylindrical direct o2 n = 64",
              "For the axisymmetric disks (maclaurin)", "| clumps | 64 | 64x64 | 15 |"):
     if text not in md:
         failures.append(f"summary.md lacks {text!r}")
