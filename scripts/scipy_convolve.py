@@ -14,11 +14,13 @@ grid's own cells is Phi. Per size it
   - measures the peak resident memory of a process that does only that size (each size in its own
     child process, since the high-water mark only grows).
 
-Writes rows {"solver": "scipy.signal.fftconvolve", "n", "threads": 1, "ranks": 1, "seconds",
-"fftw_pair_seconds": null, "peak_rss_bytes"} (plus "check_max_rel_diff" and provenance) to --json, for
-scripts/scaling to merge. Exit status 1 when a check fails.
+Writes a JSON list of rows {"solver": "scipy.signal.fftconvolve", "precision": "double", "n", "threads": 1,
+"ranks": 1, "seconds", "fftw_pair_seconds": null, "peak_rss_bytes", "repeats", "check_max_rel_diff",
+"provenance"} to --json, for scripts/scaling to merge into results/scaling/scaling.json. Exit status 1
+when a check fails.
 
-Usage: scripts/scipy_convolve.py [--n 512,1024,2048] [--repeats 5] [--json OUT] [--diskgrav EXE] [--tol 1e-10]
+Usage: scripts/scipy_convolve.py [--sizes 512,1024,2048] [--repeats 5] [--json OUT] [--build DIR | --diskgrav EXE]
+                                 [--tol 1e-10]
 """
 import argparse
 import json
@@ -104,10 +106,11 @@ def cpu_model():
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--n", default="512,1024,2048")
+    ap.add_argument("--n", "--sizes", dest="n", default="512,1024,2048", help="sizes n (n x n cells)")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--json")
-    ap.add_argument("--diskgrav", default=os.path.join(ROOT, "build", "validation", "diskgrav"))
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder holding validation/diskgrav")
+    ap.add_argument("--diskgrav", help="the diskgrav program (default: BUILD/validation/diskgrav)")
     ap.add_argument("--tol", type=float, default=1e-10)
     ap.add_argument("--child", type=int, help=argparse.SUPPRESS)  # internal: one size, result to --out
     ap.add_argument("--out", help=argparse.SUPPRESS)
@@ -117,12 +120,20 @@ def main():
         np.save(a.out, phi)
         print(json.dumps({"seconds": seconds, "peak_rss_bytes": peak}))
         return 0
+    exe = a.diskgrav or os.path.join(a.build, "validation", "diskgrav")
     if a.repeats < 1:
         sys.exit("--repeats must be at least 1")
     ns = [int(v) for v in a.n.split(",") if v]
     if a.json:  # fail on a missing folder before the run
         if not os.path.isdir(os.path.dirname(os.path.abspath(a.json))):
             sys.exit(f"{a.json}: folder does not exist")
+    provenance = {"git_commit": git_commit(), "cpu_model": cpu_model(), "cores": os.cpu_count(),
+                  "python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
+                  "threads": 1, "ranks": 1, "timestamp_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+                  "method": "scipy.signal.fftconvolve(sigma h^2, K on the 2n x 2n doubled grid, mode='full'), the "
+                            "n x n block of the grid's own cells; timing: fftconvolve alone, median of repeats, each "
+                            "size in its own process; checked against diskgrav potential --kernel paper --planner "
+                            "estimate --threads 1"}
     rows, failed = [], 0
     with tempfile.TemporaryDirectory(prefix="diskgrav_scipy_") as tmp:
         for n in ns:
@@ -135,27 +146,19 @@ def main():
             timing = json.loads(r.stdout.strip().splitlines()[-1])
             phi = np.load(out)
             x0, h = grid(n)
-            ref, dg_seconds = diskgrav_phi(a.diskgrav, density(n), x0, h, tmp)
+            ref, dg_seconds = diskgrav_phi(exe, density(n), x0, h, tmp)
             diff = float(np.max(np.abs(phi - ref)) / np.max(np.abs(ref)))
             ok = diff <= a.tol
             failed += not ok
             print(f"{'ok  ' if ok else 'FAIL'} n = {n}: scipy fftconvolve {timing['seconds']:.4f} s (median of "
                   f"{a.repeats}, 1 thread, peak RSS {timing['peak_rss_bytes'] / 2**20:.0f} MiB); diskgrav potential "
                   f"--threads 1 solve {dg_seconds:.4f} s; max relative difference {diff:.2e} (bound {a.tol:g})")
-            rows.append({"solver": SOLVER, "n": n, "threads": 1, "ranks": 1, "seconds": timing["seconds"],
-                         "fftw_pair_seconds": None, "peak_rss_bytes": timing["peak_rss_bytes"],
-                         "repeats": a.repeats, "check_max_rel_diff": diff})
+            rows.append({"solver": SOLVER, "precision": "double", "n": n, "threads": 1, "ranks": 1,
+                         "seconds": timing["seconds"], "fftw_pair_seconds": None,
+                         "peak_rss_bytes": timing["peak_rss_bytes"], "repeats": a.repeats,
+                         "check_max_rel_diff": diff, "provenance": provenance})
     if a.json:
-        doc = {"provenance": {"git_commit": git_commit(), "cpu_model": cpu_model(), "cores": os.cpu_count(),
-                              "python": platform.python_version(), "numpy": np.__version__,
-                              "scipy": scipy.__version__, "threads": 1, "ranks": 1,
-                              "timestamp_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-                              "method": "scipy.signal.fftconvolve(sigma h^2, K on the 2n x 2n doubled grid, "
-                                        "mode='full'), the n x n block of the grid's own cells; timing: "
-                                        "fftconvolve alone, median of repeats; diskgrav check: potential "
-                                        "--kernel paper --planner estimate --threads 1"},
-               "runs": rows}
-        write_atomically(a.json, json.dumps(doc, indent=1) + "\n")
+        write_atomically(a.json, json.dumps(rows, indent=1) + "\n")
     return 1 if failed else 0
 
 
