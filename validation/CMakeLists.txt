@@ -25,6 +25,7 @@ target_compile_options(diskgrav PRIVATE -Wall -Wextra)
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(validation_tests
     SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp tests/test_stability.cpp
+            tests/test_accuracy_warm.cpp
     LIBS diskgrav_validation diskgrav_solvers)
   # The command line end to end: bad inputs, atomic output, an independent direct sum.
   add_test(NAME cli_bad_input
@@ -43,6 +44,16 @@ if(DISKGRAV_TESTS)
     set_tests_properties(mpi_model_from_committed_timings PROPERTIES TIMEOUT 30
                          PASS_REGULAR_EXPRESSION "16384\\^2 cells on 256 processes")
   endif()
+  # scripts/scipy_convolve.py's scipy.signal.fftconvolve equals `diskgrav potential --kernel paper` (no timing asserted).
+  add_test(NAME scipy_fftconvolve_equals_cartesian_paper
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/scipy_convolve.py --n 32,48 --repeats 1
+                   --diskgrav $<TARGET_FILE:diskgrav>)
+  # scripts/plot_pareto.py's series, winners per accuracy level, fronts and summary on hand-made rows.
+  add_test(NAME plot_pareto_on_known_rows
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/plot_pareto_test.py
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_pareto.py)
+  set_tests_properties(cli_bad_input cli_potential_equals_direct_sum scipy_fftconvolve_equals_cartesian_paper
+                       plot_pareto_on_known_rows PROPERTIES TIMEOUT 120)
 endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
