@@ -21,6 +21,8 @@ def label(r):
         s += f", {r['precision']}"
     if r.get("ranks", 1) > 1 and "paper" not in s:
         s += f", {r['ranks']} ranks"
+    if r.get("oversubscribed"):
+        s += " (oversubscribed: correctness only)"
     return s
 
 
@@ -33,6 +35,8 @@ def main():
     paper = [r for r in runs if "source" in r]
     series = {}
     for r in measured:
+        if "scaling" in r:  # rank-study rows: in the table, not on the time-versus-n charts
+            continue
         series.setdefault(label(r), []).append(r)
     fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
     for name, rs in series.items():

@@ -37,6 +37,25 @@ def bench(build, name, n, planner, repetitions):
     return mid["real_time"] * scale[mid["time_unit"]], mid, doc["context"]
 
 
+def rank_rows(a, out):
+    """Strong and weak scaling rows from scripts/mpi-timing (its own JSON kept beside scaling.json)."""
+    rows = []
+    for scaling, extra in (("strong", []), ("weak", ["--weak"])):
+        path = os.path.join(out, f"ranks_{scaling}.json")
+        subprocess.run([os.path.join(a.root, "scripts", "mpi-timing"), "--ranks", a.ranks, "--n", a.ranks_n,
+                        "--transform", "half", "--planner", a.planner, "--build", a.build, "--json", path, *extra],
+                       check=True)
+        with open(path) as f:
+            for r in json.load(f)["rows"]:
+                seconds = r.get("median_solve_seconds") or r.get("solve_seconds")
+                rows.append({"solver": f"cartesian MPI ({r['transform']}), {scaling} scaling", "n": r["n"],
+                             "threads": 1, "ranks": r["ranks"], "seconds": seconds, "fftw_pair_seconds": None,
+                             "peak_rss_bytes": int(max(r["peak_rss_bytes_per_rank"])),
+                             "oversubscribed": r["oversubscribed"], "scaling": scaling,
+                             "load_average_1min": r.get("load_average_1min")})
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", required=True)
@@ -49,6 +68,11 @@ def main():
     ap.add_argument("--precisions", default="double,single")
     ap.add_argument("--out", default=None)
     ap.add_argument("--skip-scipy", action="store_true")
+    ap.add_argument("--ranks", default="",
+                    help="also strong and weak scaling over these rank counts (scripts/mpi-timing, Cartesian "
+                         "distributed solver, one thread per rank; rows beyond the core count are marked "
+                         "oversubscribed: correctness only)")
+    ap.add_argument("--ranks-n", default="1024,2048", help="sizes of the rank study (weak: the one-rank size)")
     a = ap.parse_args()
     out = a.out or os.path.join(a.root, "results", "scaling")
     os.makedirs(out, exist_ok=True)
@@ -83,6 +107,8 @@ def main():
         with open(scipy_json) as f:
             runs += json.load(f)
         os.unlink(scipy_json)
+    if a.ranks:
+        runs += rank_rows(a, out)
     machine = {k[len("diskgrav_"):]: v for k, v in context.items() if k.startswith("diskgrav_")}
     machine.update({"num_cpus": context.get("num_cpus"), "mhz_per_cpu": context.get("mhz_per_cpu"),
                     "caches": context.get("caches"), "python": platform.python_version()})
