@@ -31,6 +31,7 @@ if(DISKGRAV_TESTS)
 endif()
 
 add_subdirectory(solvers)
+add_subdirectory(sph)
 add_subdirectory(validation)
 if(DISKGRAV_BENCH)
   add_subdirectory(bench)

@@ -13,8 +13,9 @@ add_executable(diskgrav
   src/potential_command.cpp
   src/accuracy_command.cpp
   src/stability_command.cpp
+  src/sph_command.cpp
 )
-target_link_libraries(diskgrav PRIVATE diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
+target_link_libraries(diskgrav PRIVATE diskgrav_sph diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
 target_compile_options(diskgrav PRIVATE -Wall -Wextra)
 
 if(DISKGRAV_TESTS)

@@ -337,6 +337,29 @@ void CylindricalSolver::reset_solution() {
   for (Harmonic& h : harmonics_) std::fill_n(h.x.data(), h.x.size(), 0.0);
 }
 
+std::size_t CylindricalSolver::warm_state_size() const {
+  std::size_t n = 0;
+  for (const Harmonic& h : harmonics_) n += h.x.size();
+  return n;
+}
+
+void CylindricalSolver::copy_warm_state(std::span<double> out) const {
+  if (out.size() != warm_state_size()) throw InputError("warm state: wrong output length");
+  double* o = out.data();
+  for (const Harmonic& h : harmonics_) o = std::copy_n(h.x.data(), h.x.size(), o);
+}
+
+void CylindricalSolver::set_warm_state(std::span<const double> state) {
+  if (state.size() != warm_state_size())
+    throw InputError("warm state has " + std::to_string(state.size()) + " values, the solver needs " +
+                     std::to_string(warm_state_size()));
+  const double* s = state.data();
+  for (Harmonic& h : harmonics_) {
+    std::copy_n(s, h.x.size(), h.x.data());
+    s += h.x.size();
+  }
+}
+
 // Young's theory of block SOR for a consistently ordered (block tridiagonal in z) SPD matrix:
 // omega_opt = 2 / (1 + sqrt(1 - rho_J^2)), rho_J the spectral radius of the line-Jacobi iteration
 // D^-1 (L + U). The operator A = K_m (x) I + C (x) L_z separates: on u (x) w with K_m u = mu C u the

@@ -16,6 +16,7 @@ namespace diskgrav {
 void add_potential_command(CLI::App& app);
 void add_accuracy_command(CLI::App& app);
 void add_stability_command(CLI::App& app);
+void add_sph_command(CLI::App& app);
 
 // Comma-separated list of names, e.g. "paper,lattice"; "all" expands to `all`.
 inline std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all) {

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   diskgrav::add_potential_command(app);
   diskgrav::add_accuracy_command(app);
   diskgrav::add_stability_command(app);
+  diskgrav::add_sph_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -103,6 +103,12 @@ class CylindricalSolver final : public GravitySolver {
   void set_control(const SolveControl& control);
   // Forgets the warm state: the next solve starts from zero.
   void reset_solution();
+  // The warm state (every harmonic's last (r, z) solution, harmonic after harmonic), so that a run
+  // restarted from a snapshot continues bit for bit; warm_state_size() values. set_warm_state throws
+  // InputError on a wrong length.
+  std::size_t warm_state_size() const;
+  void copy_warm_state(std::span<double> out) const;
+  void set_warm_state(std::span<const double> state);
   // Solves harmonic m alone on the loaded density (sources prepared once per load); the plane
   // potential is not updated. Tolerance mode throws SolveError as solve() does.
   const HarmonicStatus& solve_harmonic(int m);

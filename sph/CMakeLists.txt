@@ -1,0 +1,40 @@
+# sph/: 2D thin-disk SPH coupled to any GravitySolver (diskgrav::sph), run by `diskgrav sph`.
+
+# The default scene is compiled in from scenes/default.toml (one source of truth for its keys).
+set(default_scene ${PROJECT_SOURCE_DIR}/scenes/default.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_scene})
+file(READ ${default_scene} DISKGRAV_DEFAULT_SCENE)
+configure_file(src/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
+
+diskgrav_library(diskgrav_sph sph
+  src/particles.cpp
+  src/neighbours.cpp
+  src/hydro.cpp
+  src/gravity_coupling.cpp
+  src/integrator.cpp
+  src/scene.cpp
+  src/initial_conditions.cpp
+  src/diagnostics.cpp
+  src/snapshot.cpp
+  src/simulation.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
+)
+target_link_libraries(diskgrav_sph PUBLIC diskgrav_solvers diskgrav_io nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+                      PRIVATE fmt::fmt)
+if(TARGET tomlplusplus::tomlplusplus)
+  target_link_libraries(diskgrav_sph PRIVATE tomlplusplus::tomlplusplus)
+endif()
+
+if(DISKGRAV_TESTS)
+  diskgrav_add_gtest(sph_tests
+    SOURCES tests/test_kernel.cpp tests/test_scene.cpp tests/test_sod.cpp tests/test_gravity_coupling.cpp
+            tests/test_disk.cpp
+    LIBS diskgrav_sph diskgrav_validation)
+  add_test(NAME sph_cli_bad_input
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(sph_cli_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+endif()
+if(DISKGRAV_TESTS)
+  target_compile_definitions(sph_tests PRIVATE DISKGRAV_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+endif()

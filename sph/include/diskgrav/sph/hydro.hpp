@@ -1,0 +1,52 @@
+// The SPH gas dynamics of the thin disk (PAPER.md 1) in the grad-h ("conservative") formulation of
+// Springel & Hernquist (2002) with the entropy A of p* = A sigma^gamma* as thermal variable:
+//   density:   sigma_i = sum_j m_j W(r_ij, h_i),  h_i = eta sqrt(m_i / sigma_i)   (solved per particle)
+//              Omega_i = 1 + h_i / (2 sigma_i) sum_j m_j dW(r_ij, h_i)/dh          (2D grad-h term)
+//   momentum:  dv_i/dt = -sum_j m_j [P_i / (Omega_i sigma_i^2) grad_i W(h_i) + P_j / (Omega_j sigma_j^2)
+//              grad_i W(h_j) + Pi_ij grad_i Wbar_ij]
+//   viscosity: Pi_ij = -(alpha_ij / 2) v_sig w_ij / sigmabar_ij for approaching pairs (w_ij < 0),
+//              v_sig = c_i + c_j - 3 w_ij (Monaghan 1997), alpha_ij = alpha (f_i + f_j) / 2 with the
+//              Balsara (1995) switch f = |div v| / (|div v| + |curl v| + 1e-4 c / h)
+//   heating:   dA_i/dt = (gamma - 1) / (2 sigma_i^(gamma-1)) sum_j m_j Pi_ij v_ij . grad_i Wbar_ij
+// h is the kernel's support radius (kernel.hpp). Threads (OpenMP) run over particles; every sum is a
+// gather in a fixed neighbour order, so results do not depend on the thread count.
+#pragma once
+#include <cstddef>
+
+#include "diskgrav/sph/neighbours.hpp"
+#include "diskgrav/sph/particles.hpp"
+
+namespace diskgrav::sph {
+
+struct HydroParams {
+  double gamma = 1.667;  // gamma*
+  double eta = 3.0;      // h = eta sqrt(m / sigma): about pi eta^2 = 28 neighbours
+  double alpha = 1.0;    // viscosity coefficient (Monaghan 1997 signal-velocity form)
+  bool balsara = true;   // Balsara switch on alpha
+  bool viscosity = true; // off only to set up an initial equilibrium without shocks
+
+  void validate() const;  // InputError naming the bad parameter
+};
+
+class Hydro {
+ public:
+  explicit Hydro(const HydroParams& params) : params_(params) { params_.validate(); }
+  const HydroParams& params() const { return params_; }
+
+  // Solves h and sigma of every particle (starting from the current h, which must be > 0), then
+  // Omega, p*, c, div v and curl v. Rebuilds the cell list. Returns the Newton iterations of the
+  // slowest particle.
+  int density(Particles& p);
+  // Pressure and viscous accelerations into ax, ay (overwritten), dA/dt into dentropy, the largest
+  // signal velocity of each particle into vsig. Needs density() at the current positions.
+  void forces(Particles& p);
+
+  // Internal energy per unit mass u = A sigma^(gamma-1) / (gamma - 1).
+  double specific_energy(const Particles& p, std::size_t i) const;
+
+ private:
+  HydroParams params_;
+  CellList cells_;
+};
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,78 @@
+// One SPH run of a scene: initial conditions (or a snapshot), the KDK loop with the global time step,
+// outputs (snapshots + the JSON diagnostics series), drift checks, interruption, restart.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "diskgrav/sph/diagnostics.hpp"
+#include "diskgrav/sph/gravity_coupling.hpp"
+#include "diskgrav/sph/hydro.hpp"
+#include "diskgrav/sph/integrator.hpp"
+#include "diskgrav/sph/initial_conditions.hpp"
+#include "diskgrav/sph/scene.hpp"
+#include "diskgrav/sph/snapshot.hpp"
+
+namespace diskgrav::sph {
+
+// The gravity of a scene: the backend its [gravity] section names (null for "none"), the central
+// body and the accretion and removal radii. Throws InputError for bad options.
+GravityCoupling make_gravity(const Scene& scene);
+
+enum class RunStatus { finished, step_cap, interrupted, drift };
+int exit_code(RunStatus s);  // 0, 0, 130, 4
+
+class Simulation {
+ public:
+  // Builds the gravity solver (plans, factorisations) after checking the scene; no particles yet.
+  explicit Simulation(const Scene& scene);
+
+  // The disk of the scene at t = 0 in rotational equilibrium (initial_conditions.hpp).
+  void initialise();
+  // Continues from a snapshot's state (its scene must be this scene).
+  void restore(const Snapshot& snapshot);
+
+  // Steps to the scene's t_end (or run.max_steps), writing snapshot_NNNN.h5 at every output time and
+  // out/diagnostics.json after each. `progress`: a line on stderr every few seconds.
+  RunStatus run(const std::filesystem::path& out, bool progress);
+  // The message of the last run: why it stopped, where the outputs are.
+  const std::string& message() const { return message_; }
+
+  // One KDK step of the largest admissible dt, capped at `limit`; returns the dt taken.
+  double step(double limit);
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return particles_; }
+  const RunState& state() const { return state_; }
+  const GravityCoupling& gravity() const { return gravity_; }
+  const Hydro& hydro() const { return hydro_; }
+  // What initialise() did: rings, mass not placed, rim mass with v_phi^2 clamped to zero.
+  const nlohmann::json& initial_report() const { return initial_; }
+  Snapshot snapshot() const;
+  // The output times after t = 0: run.outputs up to t_end, and t_end.
+  const std::vector<double>& output_times() const { return times_; }
+
+ private:
+  void compute_forces();
+  void remove_particles();
+  void write_output(const std::filesystem::path& out, const std::string& file);
+  double drift_energy() const;
+  double drift_lz() const;
+
+  Scene scene_;
+  DiskModel disk_;
+  Hydro hydro_;
+  GravityCoupling gravity_;
+  StepCriteria criteria_;
+  Diagnostics diagnostics_;
+  Particles particles_;
+  RunState state_;
+  nlohmann::json initial_, series_;
+  std::vector<double> times_;
+  long last_iterations_ = 0;
+  std::string message_;
+};
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,156 @@
+// Diagnostics of one output: profiles, ring amplitudes, Fourier modes, clumps, budgets, Jeans cells.
+#include "diskgrav/sph/diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "diskgrav/sph/neighbours.hpp"
+
+namespace diskgrav::sph {
+
+Budget particle_budget(const Particles& p, const Hydro& hydro) {
+  Budget b;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = p.m[i];
+    b.mass += m;
+    b.px += m * p.vx[i];
+    b.py += m * p.vy[i];
+    b.lz += m * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]);
+    b.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    b.thermal += m * hydro.specific_energy(p, i);
+    b.potential += m * (0.5 * p.phi_self[i] + p.phi_central[i]);
+  }
+  return b;
+}
+
+RadialProfile azimuthal_average(const Particles& p, double r_max, int bins) {
+  RadialProfile prof;
+  const double dr = r_max / bins;
+  prof.r.resize(bins);
+  prof.sigma.assign(bins, 0.0);
+  prof.sigma_mass.assign(bins, 0.0);
+  std::vector<double> weight(bins, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int k = static_cast<int>(std::hypot(p.x[i], p.y[i]) / dr);
+    if (k >= bins) continue;
+    prof.sigma_mass[k] += p.m[i];
+    prof.sigma[k] += p.m[i] * p.sigma[i];
+    weight[k] += p.m[i];
+  }
+  for (int k = 0; k < bins; ++k) {
+    prof.r[k] = (k + 0.5) * dr;
+    prof.sigma_mass[k] /= std::numbers::pi * dr * dr * ((k + 1.0) * (k + 1.0) - 1.0 * k * k);
+    if (weight[k] > 0) prof.sigma[k] /= weight[k];
+  }
+  return prof;
+}
+
+std::vector<double> ring_amplitudes(const RadialProfile& prof, const DiskModel& disk) {
+  std::vector<double> a;
+  for (double c : disk.centres) {
+    double peak = 0;
+    for (std::size_t k = 0; k < prof.r.size(); ++k)
+      if (std::abs(prof.r[k] - c) <= disk.width / 2) peak = std::max(peak, prof.sigma[k]);
+    a.push_back(peak - disk.unperturbed(c));
+  }
+  return a;
+}
+
+int Diagnostics::clumps(const Particles& p) const {
+  CellList cells;
+  cells.build(p.x, p.y, p.h, scene_.disk_radius / 64);
+  int count = 0;
+  std::vector<std::size_t> nb;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.sigma[i] <= scene_.clump_sigma) continue;
+    nb.clear();
+    cells.query(p.x[i], p.y[i], p.h[i], false, nb);
+    bool peak = true;
+    for (std::size_t j : nb)
+      if (j != i && (p.sigma[j] > p.sigma[i] || (p.sigma[j] == p.sigma[i] && p.id[j] < p.id[i]))) {
+        peak = false;
+        break;
+      }
+    count += peak;
+  }
+  return count;
+}
+
+nlohmann::json Diagnostics::axes() const {
+  const RadialProfile prof = azimuthal_average(Particles{}, scene_.r_max, static_cast<int>(scene_.bins));
+  std::vector<double> fr(scene_.fourier_bins), unperturbed;
+  for (std::size_t k = 0; k < fr.size(); ++k) fr[k] = (k + 0.5) * scene_.r_max / scene_.fourier_bins;
+  for (double r : prof.r) unperturbed.push_back(disk_.unperturbed(r));
+  return {{"r", prof.r}, {"sigma_unperturbed", unperturbed}, {"fourier_r", fr}, {"ring_centres", disk_.centres},
+          {"fourier_m", "1..16"},
+          {"jeans_c2", "T* = p*/sigma (the paper's Jeans length lambda_J = T*/(G sigma)); adiabatic waves see gamma* T*"}};
+}
+
+nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
+                                   const Tally& accreted, const Tally& lost, double time) const {
+  const RadialProfile prof = azimuthal_average(p, scene_.r_max, static_cast<int>(scene_.bins));
+  // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
+  constexpr int modes = 16;
+  const int fb = static_cast<int>(scene_.fourier_bins);
+  std::vector<std::vector<std::complex<double>>> c(fb, std::vector<std::complex<double>>(modes, 0.0));
+  std::vector<double> bin_mass(fb, 0.0);
+  double jeans_min = INFINITY;
+  std::size_t below = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]), phi = std::atan2(p.y[i], p.x[i]);
+    const int k = static_cast<int>(r / scene_.r_max * fb);
+    if (k < fb) {
+      bin_mass[k] += p.m[i];
+      for (int m = 1; m <= modes; ++m) c[k][m - 1] += p.m[i] * std::polar(1.0, -m * phi);
+    }
+    const double cell = gravity.cell_size(p.x[i], p.y[i]);
+    if (cell > 0) {
+      const double cells = p.pressure[i] / (p.sigma[i] * p.sigma[i]) / cell;  // c^2 = T* = p*/sigma
+      jeans_min = std::min(jeans_min, cells);
+      below += cells < 4;
+    }
+  }
+  nlohmann::json fourier = nlohmann::json::array();
+  for (int k = 0; k < fb; ++k) {
+    std::vector<double> a(modes, 0.0);
+    if (bin_mass[k] > 0)
+      for (int m = 0; m < modes; ++m) a[m] = std::abs(c[k][m]) / bin_mass[k];
+    fourier.push_back(a);
+  }
+  std::vector<double> h(p.h);
+  std::sort(h.begin(), h.end());
+  const Budget b = particle_budget(p, hydro);
+  const double removed_energy = accreted.energy + lost.energy;
+  auto tally_json = [](const Tally& t) {
+    return nlohmann::json{{"count", t.count}, {"mass", t.mass}, {"px", t.px}, {"py", t.py}, {"lz", t.lz}, {"energy", t.energy}};
+  };
+  nlohmann::json r = {
+      {"time", time},
+      {"particles", p.size()},
+      {"sigma_r", prof.sigma},
+      {"sigma_r_mass", prof.sigma_mass},
+      {"ring_amplitude", ring_amplitudes(prof, disk_)},
+      {"fourier", fourier},
+      {"clumps", clumps(p)},
+      {"mass", {{"particles", b.mass}, {"accreted", accreted.mass}, {"lost", lost.mass},
+                {"total", b.mass + accreted.mass + lost.mass}}},
+      {"momentum", {{"px", b.px + accreted.px + lost.px}, {"py", b.py + accreted.py + lost.py},
+                    {"px_particles", b.px}, {"py_particles", b.py}}},
+      {"angular_momentum", {{"particles", b.lz}, {"accreted", accreted.lz}, {"lost", lost.lz},
+                            {"total", b.lz + accreted.lz + lost.lz}}},
+      {"energy", {{"kinetic", b.kinetic}, {"thermal", b.thermal}, {"potential", b.potential},
+                  {"removed", removed_energy}, {"total", b.energy() + removed_energy}}},
+      {"accreted", tally_json(accreted)},
+      {"lost", tally_json(lost)},
+      {"jeans_cells", {{"min", std::isfinite(jeans_min) ? nlohmann::json(jeans_min) : nlohmann::json(nullptr)},
+                       {"fraction_below_4", p.size() ? static_cast<double>(below) / p.size() : 0.0}}},
+      {"smoothing_support", h.empty() ? nlohmann::json(nullptr)
+                                      : nlohmann::json{{"min", h.front()}, {"median", h[h.size() / 2]},
+                                                       {"p90", h[h.size() * 9 / 10]}, {"max", h.back()}}},
+  };
+  return r;
+}
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,84 @@
+// Deposit -> solve -> interpolate through the GravitySolver interface, plus the analytic central body.
+#include "diskgrav/sph/gravity_coupling.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
+
+namespace diskgrav::sph {
+
+GravityCoupling::GravityCoupling(std::unique_ptr<GravitySolver> solver, double central_mass,
+                                 double accretion_radius, double removal_radius)
+    : solver_(std::move(solver)),
+      central_mass_(central_mass),
+      accretion_radius_(accretion_radius),
+      removal_radius_(removal_radius) {}
+
+bool GravityCoupling::inside(double x, double y) const {
+  if (auto* c = dynamic_cast<const CartesianSolver*>(solver_.get())) {
+    // One cell inside the grid edge on every side.
+    const CartesianGrid& g = c->grid();
+    return x > g.x0 + g.hx && x < g.x1() - g.hx && y > g.y0 + g.hy && y < g.y1() - g.hy;
+  }
+  if (dynamic_cast<const CylindricalSolver*>(solver_.get())) return x * x + y * y < removal_radius_ * removal_radius_;
+  return std::isinf(removal_radius_) || x * x + y * y < removal_radius_ * removal_radius_;
+}
+
+double GravityCoupling::cell_size(double x, double y) const {
+  if (auto* c = dynamic_cast<const CartesianSolver*>(solver_.get())) return std::max(c->grid().hx, c->grid().hy);
+  if (auto* c = dynamic_cast<const CylindricalSolver*>(solver_.get()))
+    return std::max(c->grid().hr, std::hypot(x, y) * c->grid().hphi());
+  return 0;
+}
+
+void GravityCoupling::tally(const Particles& p, std::size_t i, double u, Tally& t) const {
+  const double m = p.m[i];
+  t.mass += m;
+  t.px += m * p.vx[i];
+  t.py += m * p.vy[i];
+  t.lz += m * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]);
+  // Kinetic + thermal + potential. Removing particle i takes all its pair energies m_i phi_self,i out
+  // of W = sum m phi_self / 2, not half of them.
+  t.energy += m * (0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + u + p.phi_self[i] + p.phi_central[i]);
+  ++t.count;
+}
+
+const SolveReport* GravityCoupling::add_accelerations(Particles& p) {
+  const std::size_t n = p.size();
+  const SolveReport* report = nullptr;
+  if (solver_) {
+    solver_->deposit({p.x, p.y, p.m});
+    report = &solver_->solve();
+    solver_->solve_accelerations();
+    points_.resize(n);
+    g_.resize(n);
+    phi_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) points_[i] = {p.x[i], p.y[i]};
+    solver_->interpolate(points_, phi_, g_);
+  }
+  const double mc = central_mass_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double gx = 0, gy = 0;
+    p.phi_self[i] = 0;
+    if (solver_) {
+      gx = g_[i].x;
+      gy = g_[i].y;
+      p.phi_self[i] = phi_[i];
+    }
+    // Central body -M_c / r: g = -M_c r_vec / r^3.
+    const double r2 = p.x[i] * p.x[i] + p.y[i] * p.y[i], r = std::sqrt(r2);
+    p.phi_central[i] = mc > 0 ? -mc / r : 0.0;
+    if (mc > 0) {
+      gx -= mc * p.x[i] / (r2 * r);
+      gy -= mc * p.y[i] / (r2 * r);
+    }
+    p.ax[i] += gx;
+    p.ay[i] += gy;
+  }
+  return report;
+}
+
+}  // namespace diskgrav::sph

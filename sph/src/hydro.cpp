@@ -1,0 +1,176 @@
+// SPH density (h solved per particle by Newton's method on sigma(h) = m eta^2 / h^2) and forces
+// (pressure, signal-velocity viscosity with the Balsara switch, viscous heating of A).
+#include "diskgrav/sph/hydro.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "diskgrav/error.hpp"
+#include "diskgrav/sph/kernel.hpp"
+
+namespace diskgrav::sph {
+
+void HydroParams::validate() const {
+  auto positive = [](const char* name, double v) {
+    if (!std::isfinite(v) || v <= 0) throw InputError(fmt::format("sph.{} = {} must be positive", name, v));
+  };
+  positive("gamma", gamma - 1);
+  positive("eta", eta);
+  if (!std::isfinite(alpha) || alpha < 0) throw InputError(fmt::format("sph.alpha = {} must be >= 0", alpha));
+}
+
+double Hydro::specific_energy(const Particles& p, std::size_t i) const {
+  return p.entropy[i] * std::pow(p.sigma[i], params_.gamma - 1) / (params_.gamma - 1);
+}
+
+namespace {
+
+// The median smoothing length, the cell size of the neighbour grid.
+double median_h(const std::vector<double>& h) {
+  std::vector<double> c(h);
+  std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+  return c[c.size() / 2];
+}
+
+}  // namespace
+
+int Hydro::density(Particles& p) {
+  const std::size_t n = p.size();
+  if (n == 0) return 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(p.h[i] > 0) || !std::isfinite(p.h[i]))
+      throw SolveError(fmt::format("particle {} has smoothing length {}", p.id[i], p.h[i]));
+  cells_.build(p.x, p.y, p.h, median_h(p.h));
+  const double eta2 = params_.eta * params_.eta, gamma = params_.gamma;
+  int worst = 0;
+  bool failed = false;
+#pragma omp parallel reduction(max : worst) reduction(|| : failed)
+  {
+    std::vector<std::size_t> nb;
+    std::vector<double> dist, mass;  // the candidates' distances and masses, computed once per gather
+#pragma omp for schedule(dynamic, 128)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = p.x[i], yi = p.y[i], target_m = p.m[i] * eta2;
+      double h = p.h[i], s = 0, ds = 0;
+      int iterations = 0;
+      bool converged = false;
+      // Newton on f(h) = sigma(h) - m eta^2 / h^2 over candidates within 1.25 h; gather again when h
+      // outgrows them. f' = dsigma/dh + 2 m eta^2 / h^3 > 0 away from pathological configurations;
+      // steps are limited to a factor 1.3 either way.
+      for (int gather = 0; gather < 40 && !converged; ++gather) {
+        const double reach = 1.25 * h;
+        nb.clear();
+        cells_.query(xi, yi, reach, false, nb);
+        dist.resize(nb.size());
+        mass.resize(nb.size());
+        for (std::size_t k = 0; k < nb.size(); ++k) {
+          const double dx = xi - p.x[nb[k]], dy = yi - p.y[nb[k]];
+          dist[k] = std::sqrt(dx * dx + dy * dy);
+          mass[k] = p.m[nb[k]];
+        }
+        for (int it = 0; it < 60; ++it) {
+          ++iterations;
+          s = 0;
+          ds = 0;
+          for (std::size_t k = 0; k < nb.size(); ++k) {
+            s += mass[k] * WendlandC2::w(dist[k], h);
+            ds += mass[k] * WendlandC2::dw_dh(dist[k], h);
+          }
+          const double t = target_m / (h * h);
+          const double f = s - t, fp = ds + 2 * t / h;
+          double hn = fp > 0 ? h - f / fp : (f > 0 ? h / 1.3 : h * 1.3);
+          hn = std::clamp(hn, h / 1.3, h * 1.3);
+          if (std::abs(hn - h) <= 1e-10 * h) {
+            converged = true;
+            break;
+          }
+          h = hn;
+          if (h > reach) break;  // gather again with the larger h
+        }
+      }
+      if (!converged) failed = true;
+      worst = std::max(worst, iterations);
+      // Final sums at the converged h: sigma, Omega, div v and curl v (sigma_i div v_i =
+      // -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the cross product).
+      double dv = 0, cv = 0;
+      s = 0;
+      ds = 0;
+      for (std::size_t j : nb) {
+        const double dx = xi - p.x[j], dy = yi - p.y[j], r = std::sqrt(dx * dx + dy * dy);
+        if (r >= h) continue;
+        s += p.m[j] * WendlandC2::w(r, h);
+        ds += p.m[j] * WendlandC2::dw_dh(r, h);
+        if (r > 0) {
+          const double g = WendlandC2::dw_dr(r, h) / r;
+          const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
+          dv += p.m[j] * g * (vx * dx + vy * dy);
+          cv += p.m[j] * g * (vx * dy - vy * dx);
+        }
+      }
+      p.h[i] = h;
+      p.sigma[i] = s;
+      p.omega[i] = 1 + h / (2 * s) * ds;
+      p.divv[i] = -dv / (p.omega[i] * s);
+      p.curlv[i] = -cv / (p.omega[i] * s);
+      p.pressure[i] = p.entropy[i] * std::pow(s, gamma);
+      p.sound[i] = std::sqrt(gamma * p.pressure[i] / s);
+    }
+  }
+  if (failed) throw SolveError("SPH density: the smoothing length did not converge for some particle");
+  // Later queries (forces) must see the converged h.
+  cells_.build(p.x, p.y, p.h, median_h(p.h));
+  return worst;
+}
+
+void Hydro::forces(Particles& p) {
+  const std::size_t n = p.size();
+  const double gamma = params_.gamma;
+  const double alpha = params_.viscosity ? params_.alpha : 0.0;
+#pragma omp parallel
+  {
+    std::vector<std::size_t> nb;
+#pragma omp for schedule(dynamic, 128)
+    for (std::size_t i = 0; i < n; ++i) {
+      nb.clear();
+      cells_.query(p.x[i], p.y[i], p.h[i], true, nb);
+      const double hi = p.h[i], si = p.sigma[i], ci = p.sound[i];
+      const double pi_term = p.pressure[i] / (p.omega[i] * si * si);
+      const double fi = params_.balsara ? std::abs(p.divv[i]) /
+                                              (std::abs(p.divv[i]) + std::abs(p.curlv[i]) + 1e-4 * ci / hi)
+                                        : 1.0;
+      double ax = 0, ay = 0, heat = 0, vsig_max = 2 * ci;
+      for (std::size_t j : nb) {
+        if (j == i) continue;
+        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
+        if (r == 0) continue;
+        const double gi = WendlandC2::dw_dr(r, hi), gj = WendlandC2::dw_dr(r, p.h[j]);
+        const double pj_term = p.pressure[j] / (p.omega[j] * p.sigma[j] * p.sigma[j]);
+        double scalar = p.m[j] * (pi_term * gi + pj_term * gj);  // times r_ij / r: the acceleration is -scalar r_ij/r
+        const double w = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
+        const double vsig = ci + p.sound[j] - 3 * std::min(w, 0.0);
+        vsig_max = std::max(vsig_max, vsig);
+        if (w < 0 && alpha > 0) {
+          const double fj = params_.balsara
+                                ? std::abs(p.divv[j]) / (std::abs(p.divv[j]) + std::abs(p.curlv[j]) +
+                                                         1e-4 * p.sound[j] / p.h[j])
+                                : 1.0;
+          const double visc = -alpha * 0.5 * (fi + fj) * vsig * w / (si + p.sigma[j]);  // Pi_ij
+          const double gbar = 0.5 * (gi + gj);
+          scalar += p.m[j] * visc * gbar;
+          heat += p.m[j] * visc * gbar * w;
+        }
+        ax -= scalar * dx / r;
+        ay -= scalar * dy / r;
+      }
+      p.ax[i] = ax;
+      p.ay[i] = ay;
+      p.dentropy[i] = (gamma - 1) / (2 * std::pow(si, gamma - 1)) * heat;
+      p.vsig[i] = vsig_max;
+    }
+  }
+}
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,114 @@
+// Ring placement of equal-mass particles by inverting the cumulative mass M(r) of the disk profile.
+#include "diskgrav/sph/initial_conditions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "diskgrav/error.hpp"
+
+namespace diskgrav::sph {
+
+DiskModel DiskModel::from(const Scene& s) {
+  DiskModel d;
+  d.mass = s.disk_mass;
+  d.radius = s.disk_radius;
+  d.amplitude = s.ring_amplitude;
+  d.width = s.ring_width;
+  d.centres = s.ring_centres;
+  d.temperature = s.temperature;
+  d.temperature_radius = s.temperature_radius;
+  return d;
+}
+
+double DiskModel::sigma0() const { return 3 * mass / (2 * std::numbers::pi * radius * radius); }
+
+double DiskModel::unperturbed(double r) const {
+  const double q = 1 - r * r / (radius * radius);
+  return q > 0 ? sigma0() * std::sqrt(q) : 0.0;
+}
+
+double DiskModel::bump(double r) const {
+  double b = 0;
+  for (double c : centres)
+    if (std::abs(r - c) < width / 2) {
+      const double v = std::cos(std::numbers::pi * (r - c) / width);
+      b += amplitude * v * v;
+    }
+  return b;
+}
+
+double DiskModel::temperature_at(double r) const {
+  return temperature * unperturbed(r) / unperturbed(temperature_radius);
+}
+
+Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,
+                     PlacementReport& report) {
+  if (count == 0) throw InputError("particles.count must be positive");
+  // Cumulative mass table M(r) = int 2 pi r sigma dr by the trapezoid rule on a fine grid.
+  const std::size_t nt = 200000;
+  const double R = disk.radius, dr = (R - r_inner) / nt;
+  std::vector<double> rt(nt + 1), mt(nt + 1, 0.0);
+  for (std::size_t k = 0; k <= nt; ++k) rt[k] = r_inner + k * dr;
+  for (std::size_t k = 1; k <= nt; ++k)
+    mt[k] = mt[k - 1] + 0.5 * dr * 2 * std::numbers::pi * (rt[k - 1] * disk.sigma(rt[k - 1]) + rt[k] * disk.sigma(rt[k]));
+  const double total = mt[nt];
+  auto radius_of = [&](double mass) {  // inverse of M(r), linear between table points
+    const auto it = std::lower_bound(mt.begin(), mt.end(), mass);
+    if (it == mt.begin()) return rt[0];
+    if (it == mt.end()) return R;
+    const std::size_t k = static_cast<std::size_t>(it - mt.begin());
+    const double f = (mass - mt[k - 1]) / (mt[k] - mt[k - 1]);
+    return rt[k - 1] + f * dr;
+  };
+  const double m = total / static_cast<double>(count);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  Particles p;
+  std::vector<double> xs, ys;
+  double inner_mass = 0;  // M at the inner edge of the next ring's annulus
+  report = {};
+  while (total - inner_mass > 0.5 * m) {
+    const double r_edge = radius_of(inner_mass);
+    // Ring spacing: the local interparticle distance sqrt(m / sigma) at the ring's centre.
+    double d = std::sqrt(m / std::max(disk.sigma(r_edge), 1e-300));
+    for (int it = 0; it < 3; ++it) d = std::sqrt(m / std::max(disk.sigma(std::min(r_edge + d / 2, R)), 1e-300));
+    const double rc = std::min(r_edge + d / 2, R);
+    std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2 * std::numbers::pi * rc / d)));
+    // The annulus holds n m; the last ring takes what is left.
+    const double left = total - inner_mass;
+    if (n * m > left) n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(left / m)));
+    // Place the ring at its annulus's mass median.
+    const double r_ring = radius_of(inner_mass + 0.5 * std::min(n * m, left));
+    const double offset = phase(rng);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double phi = 2 * std::numbers::pi * (k + offset) / n;
+      xs.push_back(r_ring * std::cos(phi));
+      ys.push_back(r_ring * std::sin(phi));
+    }
+    inner_mass += n * m;
+    ++report.rings;
+  }
+  const std::size_t np = xs.size();
+  p.resize(np);
+  const double mp = total / static_cast<double>(np);  // exact total mass on the particles
+  for (std::size_t i = 0; i < np; ++i) {
+    p.x[i] = xs[i];
+    p.y[i] = ys[i];
+    p.m[i] = mp;
+    p.id[i] = static_cast<std::int64_t>(i);
+    const double r = std::hypot(xs[i], ys[i]);
+    p.h[i] = eta * std::sqrt(mp / std::max(disk.sigma(r), 0.05 * disk.sigma0()));
+  }
+  report.mass_placed = total;
+  // The disk's mass inside r_inner (not placed: it would be accreted at once).
+  const int ni = 1000;
+  for (int k = 0; k < ni; ++k) {
+    const double r = (k + 0.5) * r_inner / ni;
+    report.mass_not_placed += 2 * std::numbers::pi * r * disk.sigma(r) * r_inner / ni;
+  }
+  return p;
+}
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,337 @@
+// The run loop: KDK steps with output times hit exactly, outputs, drift checks, Ctrl-C, restart.
+#include "diskgrav/sph/simulation.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <numbers>
+
+#include "diskgrav/atomic_output.hpp"
+#include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/error.hpp"
+#include "diskgrav/fftw.hpp"
+#include "diskgrav/provenance.hpp"
+
+namespace diskgrav::sph {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted = true; }
+
+HydroParams hydro_params(const Scene& s) {
+  HydroParams h;
+  h.gamma = s.gamma;
+  h.eta = s.eta;
+  h.alpha = s.alpha;
+  h.balsara = s.balsara;
+  return h;
+}
+
+StepCriteria step_criteria(const Scene& s) {
+  StepCriteria c;
+  c.courant = s.courant;
+  c.force = s.force_factor;
+  c.dt_max = s.dt_max;
+  c.validate();
+  return c;
+}
+
+std::unique_ptr<GravitySolver> make_solver(const Scene& s) {
+  const int threads = static_cast<int>(s.threads);
+  if (s.solver == "cartesian") {
+    const long n = std::lround(2 * s.half_width / s.cell);
+    if (std::abs(n * s.cell - 2 * s.half_width) > 1e-9 * s.half_width || n % 2 != 0)
+      throw InputError(fmt::format("scene: gravity.cell = {} must divide 2 half_width = {} into an even number of cells "
+                                   "(origin on a cell corner)", s.cell, 2 * s.half_width));
+    CartesianOptions o;
+    o.kernel = parse_kernel(s.kernel);
+    o.accel = parse_accel(s.accel);
+    o.threads = threads;
+    o.planner = parse_planner(s.planner);
+    return std::make_unique<CartesianSolver>(CartesianGrid::square(static_cast<int>(n), s.half_width), o);
+  }
+  if (s.solver == "cylindrical") {
+    const long nr = std::lround(s.radius / s.hr);
+    CylindricalOptions o;
+    o.threads = threads;
+    o.planner = parse_planner(s.planner);
+    o.control.start = StartMode::warm;
+    if (s.mode == "budget") {
+      o.control.budget = s.budget;
+    } else {
+      o.control.tol = s.tolerance;
+      o.control.max_iter = s.max_iter;
+    }
+    return std::make_unique<CylindricalSolver>(CylindricalGrid{static_cast<int>(nr), static_cast<int>(s.nphi), s.hr}, o);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+GravityCoupling make_gravity(const Scene& s) {
+  return GravityCoupling(make_solver(s), s.central_mass, s.accretion_radius, s.kept_radius());
+}
+
+int exit_code(RunStatus s) {
+  switch (s) {
+    case RunStatus::finished:
+    case RunStatus::step_cap: return 0;
+    case RunStatus::interrupted: return 130;
+    case RunStatus::drift: return 4;
+  }
+  return 1;
+}
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene),
+      disk_(DiskModel::from(scene)),
+      hydro_(hydro_params(scene)),
+      gravity_(make_gravity(scene)),
+      criteria_(step_criteria(scene)),
+      diagnostics_(scene, disk_) {
+  for (double t : scene.outputs)
+    if (t < scene.t_end) times_.push_back(t);
+  std::sort(times_.begin(), times_.end());
+  times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+  times_.push_back(scene.t_end);
+}
+
+void Simulation::compute_forces() {
+  hydro_.density(particles_);
+  hydro_.forces(particles_);
+  const SolveReport* r = gravity_.add_accelerations(particles_);
+  last_iterations_ = r ? r->iterations : 0;
+  state_.gravity_iterations += last_iterations_;
+}
+
+void Simulation::remove_particles() {
+  gravity_.remove(particles_, state_.accreted, state_.lost,
+                  [&](std::size_t i) { return hydro_.specific_energy(particles_, i); });
+  if (particles_.size() == 0) throw SolveError("every particle has left the simulation");
+}
+
+void Simulation::initialise() {
+  // A warm-started budget solve is only as good as its start: the initial state is solved to the
+  // scene's tolerance from zero, then the run continues in the scene's mode from that solution.
+  auto* cylinder = dynamic_cast<CylindricalSolver*>(gravity_.solver());
+  const SolveControl run_control = cylinder ? cylinder->control() : SolveControl{};
+  if (cylinder) {
+    SolveControl converge = run_control;
+    converge.budget = 0;
+    converge.tol = scene_.tolerance;
+    converge.max_iter = scene_.max_iter;
+    cylinder->set_control(converge);
+  }
+  PlacementReport placed;
+  particles_ = place_disk(disk_, static_cast<std::size_t>(scene_.particles), scene_.accretion_radius, scene_.eta,
+                          static_cast<unsigned long long>(scene_.seed), placed);
+  Particles& p = particles_;
+  remove_particles();  // a ring at the very edge of a grid's kept region
+  // Entropy from T(r) of the unperturbed profile and the particle's own SPH sigma: p* = T sigma.
+  hydro_.density(p);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.entropy[i] = disk_.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.gamma);
+  // Rotational equilibrium v_phi^2 / r = -g_r with the code's own pressure force and gravity at the
+  // particles (PAPER.md 2), v = 0 while measuring so no viscosity acts.
+  compute_forces();
+  state_.gravity_iterations = 0;
+  double clamped = 0;
+  std::int64_t clamped_count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    const double ar = (p.ax[i] * p.x[i] + p.ay[i] * p.y[i]) / r;
+    double v2 = -r * ar;
+    if (v2 < 0) {  // pressure wins in the thin rim layer: clamp v_phi^2 at zero
+      v2 = 0;
+      clamped += p.m[i];
+      ++clamped_count;
+    }
+    const double v = std::sqrt(v2);
+    p.vx[i] = -v * p.y[i] / r;
+    p.vy[i] = v * p.x[i] / r;
+  }
+  compute_forces();
+  if (cylinder) cylinder->set_control(run_control);
+  state_ = RunState{};
+  state_.rim_clamped_mass = clamped;
+  state_.rim_clamped_count = clamped_count;
+  state_.mass_not_placed = placed.mass_not_placed;
+  const Budget b = particle_budget(p, hydro_);
+  state_.energy0 = b.energy();
+  state_.lz0 = b.lz;
+  initial_ = {{"rings", placed.rings},
+              {"particles", p.size()},
+              {"particle_mass", p.m.empty() ? 0.0 : p.m[0]},
+              {"mass_on_particles", placed.mass_placed},
+              {"mass_inside_accretion_radius_not_placed", placed.mass_not_placed},
+              {"rim_clamped_mass", clamped},
+              {"rim_clamped_count", clamped_count},
+              {"rim_clamped_fraction", clamped / placed.mass_placed}};
+}
+
+void Simulation::restore(const Snapshot& s) {
+  if (s.solver != (gravity_.solver() ? std::string(gravity_.solver()->name()) : std::string("none")))
+    throw InputError(fmt::format("snapshot solver '{}' differs from the scene's '{}'", s.solver, scene_.solver));
+  particles_ = s.particles;
+  state_ = s.state;
+  if (auto* c = dynamic_cast<CylindricalSolver*>(gravity_.solver())) c->set_warm_state(s.warm_state);
+  initial_ = {{"restarted_from_time", s.state.time}, {"rim_clamped_mass", s.state.rim_clamped_mass},
+              {"rim_clamped_count", s.state.rim_clamped_count},
+              {"mass_inside_accretion_radius_not_placed", s.state.mass_not_placed}};
+}
+
+Snapshot Simulation::snapshot() const {
+  Snapshot s;
+  s.particles = particles_;
+  s.state = state_;
+  s.scene_text = scene_.text;
+  s.scene_name = scene_.name;
+  s.solver = gravity_.solver() ? std::string(gravity_.solver()->name()) : "none";
+  s.solver_options = gravity_.solver() ? gravity_.solver()->options() : "";
+  if (auto* c = dynamic_cast<const CylindricalSolver*>(gravity_.solver())) {
+    s.warm_state.resize(c->warm_state_size());
+    c->copy_warm_state(s.warm_state);
+  }
+  return s;
+}
+
+double Simulation::step(double limit) {
+  const double dt = std::min(next_time_step(particles_, criteria_), limit);
+  kdk_step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(); });
+  state_.time += dt;
+  ++state_.step;
+  return dt;
+}
+
+double Simulation::drift_energy() const {
+  const Budget b = particle_budget(particles_, hydro_);
+  const double e = b.energy() + state_.accreted.energy + state_.lost.energy;
+  return std::abs(e - state_.energy0) / std::abs(state_.energy0);
+}
+
+double Simulation::drift_lz() const {
+  const Budget b = particle_budget(particles_, hydro_);
+  const double l = b.lz + state_.accreted.lz + state_.lost.lz;
+  return state_.lz0 != 0 ? std::abs(l - state_.lz0) / std::abs(state_.lz0) : 0.0;
+}
+
+void Simulation::write_output(const std::filesystem::path& out, const std::string& file) {
+  write_snapshot(out / file, snapshot(), omp_get_max_threads());
+  nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
+  rec["step"] = state_.step;
+  rec["snapshot"] = file;
+  rec["gravity"] = {{"iterations_last_step", last_iterations_}, {"iterations_total", state_.gravity_iterations},
+                    {"iterations_per_step", state_.step ? double(state_.gravity_iterations) / state_.step : 0.0}};
+  rec["drift"] = {{"energy", drift_energy()}, {"angular_momentum", drift_lz()}};
+  // Growth rate of each ring amplitude since the previous output, ln(A / A_prev) / (t - t_prev).
+  nlohmann::json& records = series_["records"];
+  std::vector<nlohmann::json> rates;
+  for (std::size_t k = 0; k < disk_.centres.size(); ++k) {
+    nlohmann::json g = nullptr;
+    if (!records.empty()) {
+      const double a0 = records.back()["ring_amplitude"][k], a1 = rec["ring_amplitude"][k];
+      const double t0 = records.back()["time"];
+      if (a0 > 0 && a1 > 0 && state_.time > t0) g = std::log(a1 / a0) / (state_.time - t0);
+    }
+    rates.push_back(g);
+  }
+  rec["ring_growth_rate"] = rates;
+  records.push_back(std::move(rec));
+  write_text_atomically(out / "diagnostics.json", series_.dump(1) + "\n");
+}
+
+RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
+  std::filesystem::create_directories(out);
+  // The series: kept from an earlier run of this output folder up to the restart time.
+  const std::filesystem::path series_path = out / "diagnostics.json";
+  nlohmann::json kept = nlohmann::json::array();
+  if (state_.step > 0 && std::filesystem::exists(series_path)) {
+    std::ifstream in(series_path);
+    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+    if (old.is_object() && old.contains("records"))
+      for (const auto& r : old["records"])
+        if (r.value("step", std::int64_t{-1}) <= state_.step) kept.push_back(r);
+  }
+  series_ = {{"scene", scene_.name},
+             {"scene_toml", scene_.text},
+             {"solver", gravity_.solver() ? std::string(gravity_.solver()->name()) : "none"},
+             {"solver_options", gravity_.solver() ? gravity_.solver()->options() : ""},
+             {"provenance", to_json(collect_provenance(omp_get_max_threads()))},
+             {"axes", diagnostics_.axes()},
+             {"initial", initial_},
+             {"records", kept}};
+  if (state_.step == 0) write_output(out, "snapshot_0000.h5");
+
+  interrupted = false;
+  auto* previous = std::signal(SIGINT, on_interrupt);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_print = start;
+  const double t_start = state_.time;
+  const bool tty = isatty(2);
+  RunStatus status = RunStatus::finished;
+  message_.clear();
+  while (state_.output < static_cast<std::int64_t>(times_.size())) {
+    if (interrupted) {
+      status = RunStatus::interrupted;
+      message_ = fmt::format("interrupted at t = {:.6g} (step {}); every snapshot written is complete", state_.time,
+                             state_.step);
+      break;
+    }
+    if (scene_.max_steps > 0 && state_.step >= scene_.max_steps) {
+      write_output(out, "snapshot_stop.h5");
+      status = RunStatus::step_cap;
+      message_ = fmt::format("stopped at run.max_steps = {} (t = {:.6g}); snapshot_stop.h5 written", scene_.max_steps,
+                             state_.time);
+      break;
+    }
+    const double target = times_[state_.output];
+    // Land on the output time exactly: the step that would reach or pass it is cut to it.
+    const double dt_free = next_time_step(particles_, criteria_);
+    const bool land = state_.time + dt_free >= target - 1e-12 * target;
+    step(land ? target - state_.time : dt_free);
+    if (land) {
+      state_.time = target;
+      ++state_.output;
+      write_output(out, fmt::format("snapshot_{:04d}.h5", state_.output));
+    }
+    if ((land || state_.step % 50 == 0) && !scene_.ignore_drift) {
+      const double de = drift_energy(), dl = drift_lz();
+      if (de > scene_.max_energy_drift || dl > scene_.max_angmom_drift) {
+        if (!land) write_output(out, "snapshot_stop.h5");
+        status = RunStatus::drift;
+        message_ = de > scene_.max_energy_drift
+                       ? fmt::format("total energy drifted by {:.3g} > run.max_energy_drift = {} at t = {:.6g} "
+                                     "(set run.ignore_drift=true to go on)", de, scene_.max_energy_drift, state_.time)
+                       : fmt::format("angular momentum drifted by {:.3g} > run.max_angmom_drift = {} at t = {:.6g} "
+                                     "(set run.ignore_drift=true to go on)", dl, scene_.max_angmom_drift, state_.time);
+        break;
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - last_print > std::chrono::seconds(2)) {
+      last_print = now;
+      const double wall = std::chrono::duration<double>(now - start).count();
+      const double eta = state_.time > t_start ? wall * (scene_.t_end - state_.time) / (state_.time - t_start) : 0;
+      fmt::print(stderr, "{}sph: t = {:.4f} / {}  step {}  dt = {:.3e}  particles {}  ETA {:.0f} s{}", tty ? "\r" : "",
+                 state_.time, scene_.t_end, state_.step, particles_.size() ? next_time_step(particles_, criteria_) : 0.0,
+                 particles_.size(), eta, tty ? "   " : "\n");
+    }
+  }
+  std::signal(SIGINT, previous);
+  if (progress && tty) fmt::print(stderr, "\n");
+  if (status == RunStatus::finished)
+    message_ = fmt::format("t = {} reached in {} steps; outputs in {}", state_.time, state_.step, out.string());
+  return status;
+}
+
+}  // namespace diskgrav::sph

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""`diskgrav sph` end to end: bad input gives one line on stderr, exit 2 and no output folder; a small
+run writes readable snapshots and a diagnostics series; a restart continues it; Ctrl-C leaves every
+snapshot complete.  Usage: cli_sph.py DISKGRAV SCENES_DIR"""
+import json, os, signal, subprocess, sys, tempfile, time
+import h5py
+
+exe, scenes = sys.argv[1], sys.argv[2]
+hot = os.path.join(scenes, "hot-disk.toml")
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def run(args, **kw):
+    return subprocess.run([exe, "sph"] + args, capture_output=True, text=True, **kw)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    bad = [
+        ([hot, "--set", "nonsense=1"], "unknown scene key"),
+        ([hot, "--set", "particles=lots"], "wrong type"),
+        ([hot, "--set", "particles=0"], "particles.count"),
+        ([hot, "--set", "disk.mass=-0.5"], "disk.mass"),
+        ([hot, "--set", "temperature=-1"], "disk.temperature"),
+        ([hot, "--set", "disk.radius=3.99"], "larger than the gravity grid"),
+        ([os.path.join(tmp, "missing.toml")], "cannot open"),
+        (["--restart", os.path.join(tmp, "missing.h5")], "cannot open"),
+    ]
+    for i, (args, needle) in enumerate(bad):
+        out = os.path.join(tmp, f"bad{i}")
+        r = run(args + ["--out", out])
+        lines = r.stderr.strip().splitlines()
+        check(r.returncode == 2, f"{args}: exit {r.returncode}, expected 2")
+        check(len(lines) == 1 and needle in lines[0], f"{args}: stderr {r.stderr!r} lacks one line with {needle!r}")
+        check(not os.path.exists(out), f"{args}: output folder was created")
+
+    out = os.path.join(tmp, "run")
+    small = ["--set", "particles=800", "--set", "t_end=0.06", "--set", "run.outputs=[0.03]"]
+    r = run([hot, "--out", out, "--quiet"] + small)
+    check(r.returncode == 0, f"small run: exit {r.returncode}: {r.stderr}")
+    names = sorted(n for n in os.listdir(out) if n.endswith(".h5"))
+    check(names == ["snapshot_0000.h5", "snapshot_0001.h5", "snapshot_0002.h5"], f"snapshots {names}")
+    with h5py.File(os.path.join(out, "snapshot_0002.h5")) as f:
+        for d in ("x", "y", "vx", "vy", "m", "h", "sigma", "entropy"):
+            check(d in f and f[d].shape == (f.attrs["particles"],), f"dataset {d}")
+        check(abs(f.attrs["time"] - 0.06) < 1e-15, "final time")
+        check(f.attrs["solver"] == "cartesian" and f.attrs["scene"] == "hot-disk", "solver/scene attributes")
+        check("git_commit" in f.attrs, "provenance")
+    series = json.load(open(os.path.join(out, "diagnostics.json")))
+    check([r["time"] for r in series["records"]] == [0, 0.03, 0.06], "record times")
+    check(len(series["records"][-1]["fourier"][0]) == 16, "16 Fourier modes")
+    check(not [n for n in os.listdir(out) if ".tmp." in n], "temporary files left")
+
+    # Restart from t = 0.03 into a new folder, on to t = 0.06: the same final particles.
+    out2 = os.path.join(tmp, "restart")
+    os.makedirs(out2)
+    r = run(["--restart", os.path.join(out, "snapshot_0001.h5"), "--out", out2, "--quiet"])
+    check(r.returncode == 0, f"restart: exit {r.returncode}: {r.stderr}")
+    with h5py.File(os.path.join(out, "snapshot_0002.h5")) as a, h5py.File(os.path.join(out2, "snapshot_0002.h5")) as b:
+        check((a["x"][:] == b["x"][:]).all() and (a["vy"][:] == b["vy"][:]).all(), "restart is bit-exact")
+
+    # Ctrl-C during a long run: exit 130, every snapshot complete and readable, no temporary files.
+    out3 = os.path.join(tmp, "interrupted")
+    p = subprocess.Popen([exe, "sph", hot, "--out", out3, "--quiet", "--set", "particles=2000", "--set", "t_end=100",
+                          "--set", "run.outputs=[0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08]"],
+                         stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and not os.path.exists(os.path.join(out3, "snapshot_0002.h5")):
+        time.sleep(0.1)
+    p.send_signal(signal.SIGINT)
+    err = p.communicate(timeout=60)[1]
+    check(p.returncode == 130, f"interrupted run: exit {p.returncode}: {err}")
+    check("interrupted" in err, "interrupt message")
+    for n in sorted(os.listdir(out3)):
+        check(".tmp." not in n, f"temporary file {n} left")
+        if n.endswith(".h5"):
+            with h5py.File(os.path.join(out3, n)) as f:
+                check(f["x"].shape[0] == f.attrs["particles"], f"{n} readable")
+
+print(f"{'FAILED' if failures else 'passed'}: {len(failures)} failures")
+sys.exit(1 if failures else 0)

@@ -1,0 +1,140 @@
+// The whole run on small disks: a hot Maclaurin disk (Q > 2, no rings) keeps sigma(r) and conserves
+// angular momentum on each grid over a capped time; total mass is exactly accounted for; a restart
+// from a snapshot continues bit for bit (Cartesian, and cylindrical with its SOR warm state).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "diskgrav/sph/simulation.hpp"
+
+using namespace diskgrav::sph;
+
+namespace {
+
+const std::string hot_disk = std::string(DISKGRAV_SCENES) + "/hot-disk.toml";
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("diskgrav_sph_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+nlohmann::json read_series(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "diagnostics.json");
+  return nlohmann::json::parse(in);
+}
+
+// sigma(r) in 0.1-wide bins over [0.3, 1.7] at the first and last record; the largest relative change.
+double profile_change(const nlohmann::json& series) {
+  const auto& first = series["records"].front()["sigma_r"];
+  const auto& last = series["records"].back()["sigma_r"];
+  const std::vector<double> r = series["axes"]["r"];
+  double worst = 0;
+  for (double lo = 0.3; lo < 1.7 - 1e-9; lo += 0.1) {
+    double a = 0, b = 0, area = 0;
+    for (std::size_t k = 0; k < r.size(); ++k)
+      if (r[k] >= lo && r[k] < lo + 0.1) {
+        a += first[k].get<double>() * r[k];
+        b += last[k].get<double>() * r[k];
+        area += r[k];
+      }
+    worst = std::max(worst, std::abs(b - a) / a);
+  }
+  return worst;
+}
+
+void hot_disk_stays(const std::vector<std::string>& sets, const std::string& label) {
+  const auto dir = temp_dir(label);
+  Simulation sim(load_scene(hot_disk, sets));
+  sim.initialise();
+  ASSERT_EQ(sim.run(dir, false), RunStatus::finished) << sim.message();
+  const nlohmann::json s = read_series(dir);
+  const auto& last = s["records"].back();
+  const double change = profile_change(s);
+  const double dl = last["drift"]["angular_momentum"], de = last["drift"]["energy"];
+  std::printf("%s: t = %.2f, %lld steps: max |d sigma / sigma| over r in [0.3, 1.7] = %.4f, "
+              "|dL/L| = %.2e, |dE/E| = %.2e, lost %lld, accreted %lld\n",
+              label.c_str(), last["time"].get<double>(), last["step"].get<long long>(), change, dl, de,
+              last["lost"]["count"].get<long long>(), last["accreted"]["count"].get<long long>());
+  EXPECT_LT(change, 0.05);
+  // Angular momentum about the origin: exact in the SPH forces (pairwise central), changed by the
+  // grid's torques and the leapfrog's O(dt^2) error; measured ~1e-4 here, bound 2e-3.
+  EXPECT_LT(dl, 2e-3);
+  EXPECT_LT(de, 1e-2);
+  // Mass is exactly accounted for: particles + accreted + lost = the initial particle mass.
+  const double total = last["mass"]["total"], initial = s["records"].front()["mass"]["total"];
+  EXPECT_NEAR(total, initial, 1e-13);
+  std::filesystem::remove_all(dir);
+}
+
+// Straight run to t_end = 0.1 against a run restarted from the snapshot at t = 0.05: every particle
+// array of the final snapshots is identical.
+void restart_is_exact(const std::vector<std::string>& extra, const std::string& label) {
+  std::vector<std::string> sets{"particles=1500", "t_end=0.1", "run.outputs=[0.05]"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  const auto a = temp_dir(label + "_straight"), b = temp_dir(label + "_restart");
+  {
+    Simulation sim(load_scene(hot_disk, sets));
+    sim.initialise();
+    ASSERT_EQ(sim.run(a, false), RunStatus::finished);
+    ASSERT_GT(sim.state().step, 4);
+  }
+  {
+    std::filesystem::create_directories(b);
+    std::filesystem::copy_file(a / "snapshot_0001.h5", b / "snapshot_0001.h5");
+    const Snapshot snap = read_snapshot(b / "snapshot_0001.h5");
+    ASSERT_EQ(snap.state.time, 0.05);
+    Simulation sim(scene_from_text(snap.scene_text, {}));
+    sim.restore(snap);
+    ASSERT_EQ(sim.run(b, false), RunStatus::finished);
+  }
+  const Snapshot x = read_snapshot(a / "snapshot_0002.h5"), y = read_snapshot(b / "snapshot_0002.h5");
+  EXPECT_EQ(x.state.step, y.state.step);
+  EXPECT_EQ(x.state.time, y.state.time);
+  for (const Particles::Field& f : Particles::fields())
+    EXPECT_EQ(x.particles.*f.member, y.particles.*f.member) << label << ": " << f.name;
+  EXPECT_EQ(x.particles.id, y.particles.id);
+  EXPECT_EQ(x.warm_state, y.warm_state);
+  EXPECT_EQ(x.state.gravity_iterations, y.state.gravity_iterations);
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+}  // namespace
+
+// Capped at t = 1 (an inner orbit at r = 0.5 takes ~2.5; the outer edge ~15): under 30 s on 2 cores.
+TEST(HotDisk, CartesianKeepsProfileAndAngularMomentum) { hot_disk_stays({"t_end=1", "run.outputs=[0.5]"}, "hot-disk cartesian"); }
+
+TEST(HotDisk, CylindricalKeepsProfileAndAngularMomentum) {
+  hot_disk_stays({"t_end=1", "run.outputs=[0.5]", "gravity.solver=cylindrical"}, "hot-disk cylindrical");
+}
+
+TEST(Restart, CartesianContinuesBitForBit) { restart_is_exact({}, "cartesian"); }
+
+TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
+  restart_is_exact({"gravity.solver=cylindrical", "gravity.budget=1"}, "cylindrical");
+}
+
+TEST(InitialConditions, RimClampAffectsOnlyAThinLayer) {
+  Simulation sim(load_scene(hot_disk, {"particles=3000", "disk.temperature=0.01"}));
+  sim.initialise();
+  const auto& r = sim.initial_report();
+  // The paper's rim layer is ~6e-4 of the radius (PAPER.md 2); on particles the outermost ring or two.
+  EXPECT_LT(r["rim_clamped_fraction"].get<double>(), 0.01);
+  // The discrete disk starts in balance: -a_r = v_phi^2 / r with the code's own forces, and it
+  // still holds after the forces are recomputed with the velocities (viscosity kept off by Balsara).
+  const Particles& p = sim.particles();
+  std::vector<double> residual;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    const double ar = (p.ax[i] * p.x[i] + p.ay[i] * p.y[i]) / r, v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    if (v2 > 0) residual.push_back(std::abs(ar + v2 / r) / std::abs(ar));
+  }
+  std::sort(residual.begin(), residual.end());
+  std::printf("equilibrium residual |a_r + v^2/r| / |a_r|: median %.2e, p99 %.2e\n", residual[residual.size() / 2],
+              residual[residual.size() * 99 / 100]);
+  EXPECT_LT(residual[residual.size() / 2], 1e-3);
+}

@@ -1,0 +1,82 @@
+// Scenes: the compiled-in default, overlays, --set resolution and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "diskgrav/error.hpp"
+#include "diskgrav/sph/scene.hpp"
+
+using namespace diskgrav;
+using namespace diskgrav::sph;
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// The InputError message of f(), or "" if it does not throw one.
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Scene, DefaultIsThePapersDisk) {
+  const Scene s = load_scene("", {});
+  EXPECT_EQ(s.disk_mass, 0.5);
+  EXPECT_EQ(s.disk_radius, 2.0);
+  EXPECT_EQ(s.central_mass, 0.5);
+  EXPECT_EQ(s.gamma, 1.667);
+  EXPECT_EQ(s.temperature, 0.01);
+  EXPECT_EQ(s.ring_centres, (std::vector<double>{0.8, 1.2, 1.6}));
+  EXPECT_EQ(s.solver, "cartesian");
+  EXPECT_EQ(s.particles, 160000);
+}
+
+TEST(Scene, FileAndSetOverrideInOrder) {
+  const std::string path = write_temp("diskgrav_scene_test.toml", "name = \"t\"\n[particles]\ncount = 500\n[run]\nt_end = 3\n");
+  const Scene s = load_scene(path, {"particles=700", "t_end=1", "gravity.solver=cylindrical", "run.outputs=[0.5]",
+                                    "sph.alpha=2"});
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.particles, 700);
+  EXPECT_EQ(s.t_end, 1.0);  // an integer where a float is expected
+  EXPECT_EQ(s.solver, "cylindrical");  // a bare word is a string
+  EXPECT_EQ(s.outputs, std::vector<double>{0.5});
+  EXPECT_EQ(s.alpha, 2.0);
+  // The merged text reproduces the scene.
+  const Scene again = scene_from_text(s.text, {});
+  EXPECT_EQ(again.particles, 700);
+  EXPECT_EQ(again.solver, "cylindrical");
+  std::remove(path.c_str());
+}
+
+TEST(Scene, BadInputNamesTheKey) {
+  EXPECT_NE(input_error([] { load_scene("", {"nonsense=1"}); }).find("unknown scene key 'nonsense'"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.nonsense=1"}); }).find("unknown"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"particles=many"}); }).find("wrong type"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.mass=-1"}); }).find("disk.mass"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"temperature=-0.1"}); }).find("disk.temperature"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.radius=3.99"}); }).find("larger than the gravity grid"),
+            std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"gravity.solver=spectral"}); }).find("gravity.solver"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"noequals"}); }).find("key=value"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("/nonexistent/scene.toml", {}); }).find("cannot open"), std::string::npos);
+  const std::string bad = write_temp("diskgrav_scene_bad.toml", "[disk]\nmas = 1\n");
+  EXPECT_NE(input_error([&] { load_scene(bad, {}); }).find("unknown scene key 'disk.mas'"), std::string::npos);
+  const std::string broken = write_temp("diskgrav_scene_broken.toml", "[disk\n");
+  EXPECT_NE(input_error([&] { load_scene(broken, {}); }).find("diskgrav_scene_broken.toml:1"), std::string::npos);
+  std::remove(bad.c_str());
+  std::remove(broken.c_str());
+}
