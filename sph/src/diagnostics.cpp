@@ -6,6 +6,7 @@
 #include <complex>
 #include <numbers>
 
+#include "diskgrav/sph/kernel.hpp"
 #include "diskgrav/sph/neighbours.hpp"
 
 namespace diskgrav::sph {
@@ -31,18 +32,34 @@ RadialProfile azimuthal_average(const Particles& p, double r_max, int bins) {
   prof.r.resize(bins);
   prof.sigma.assign(bins, 0.0);
   prof.sigma_mass.assign(bins, 0.0);
-  std::vector<double> weight(bins, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int k = static_cast<int>(std::hypot(p.x[i], p.y[i]) / dr);
-    if (k >= bins) continue;
-    prof.sigma_mass[k] += p.m[i];
-    prof.sigma[k] += p.m[i] * p.sigma[i];
-    weight[k] += p.m[i];
+    if (k < bins) prof.sigma_mass[k] += p.m[i];
   }
   for (int k = 0; k < bins; ++k) {
     prof.r[k] = (k + 0.5) * dr;
     prof.sigma_mass[k] /= std::numbers::pi * dr * dr * ((k + 1.0) * (k + 1.0) - 1.0 * k * k);
-    if (weight[k] > 0) prof.sigma[k] /= weight[k];
+  }
+  if (p.size() == 0) return prof;
+  // The SPH field sigma(x) = sum_j m_j W(|x - x_j|, h_j) on `angles` points of each bin's circle.
+  CellList cells;
+  cells.build(p.x, p.y, p.h, *std::max_element(p.h.begin(), p.h.end()) / 2);
+  constexpr int angles = 256;
+#pragma omp parallel
+  {
+    std::vector<std::size_t> nb;
+#pragma omp for schedule(dynamic, 4)
+    for (int k = 0; k < bins; ++k) {
+      double sum = 0;
+      for (int a = 0; a < angles; ++a) {
+        const double phi = 2 * std::numbers::pi * (a + 0.5) / angles;
+        const double x = prof.r[k] * std::cos(phi), y = prof.r[k] * std::sin(phi);
+        nb.clear();
+        cells.query(x, y, 0.0, true, nb);
+        for (std::size_t j : nb) sum += p.m[j] * WendlandC2::w(std::hypot(x - p.x[j], y - p.y[j]), p.h[j]);
+      }
+      prof.sigma[k] = sum / angles;
+    }
   }
   return prof;
 }

@@ -121,15 +121,14 @@ void Simulation::remove_particles() {
 }
 
 void Simulation::initialise() {
-  // A warm-started budget solve is only as good as its start: the initial state is solved to the
-  // scene's tolerance from zero, then the run continues in the scene's mode from that solution.
+  // A warm-started solve is only as good as its start: the initial state is solved exactly (the
+  // direct method on the same discrete equations), then the run continues in the scene's mode (SOR
+  // with a budget or a tolerance) warm-started from that solution.
   auto* cylinder = dynamic_cast<CylindricalSolver*>(gravity_.solver());
   const SolveControl run_control = cylinder ? cylinder->control() : SolveControl{};
   if (cylinder) {
     SolveControl converge = run_control;
-    converge.budget = 0;
-    converge.tol = scene_.tolerance;
-    converge.max_iter = scene_.max_iter;
+    converge.method = SolveMethod::direct;
     cylinder->set_control(converge);
   }
   PlacementReport placed;

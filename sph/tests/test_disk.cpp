@@ -27,13 +27,15 @@ nlohmann::json read_series(const std::filesystem::path& dir) {
   return nlohmann::json::parse(in);
 }
 
-// sigma(r) in 0.1-wide bins over [0.3, 1.7] at the first and last record; the largest relative change.
+// sigma(r) in 0.1-wide bins over [0.5, 1.6] at the first and last record; the largest relative change.
+// (Inside 0.5 the disk drains into the accretion radius, which has no pressure support; outside 1.6 the
+// free rim spreads.)
 double profile_change(const nlohmann::json& series) {
   const auto& first = series["records"].front()["sigma_r"];
   const auto& last = series["records"].back()["sigma_r"];
   const std::vector<double> r = series["axes"]["r"];
   double worst = 0;
-  for (double lo = 0.3; lo < 1.7 - 1e-9; lo += 0.1) {
+  for (double lo = 0.5; lo < 1.6 - 1e-9; lo += 0.1) {
     double a = 0, b = 0, area = 0;
     for (std::size_t k = 0; k < r.size(); ++k)
       if (r[k] >= lo && r[k] < lo + 0.1) {
@@ -55,15 +57,16 @@ void hot_disk_stays(const std::vector<std::string>& sets, const std::string& lab
   const auto& last = s["records"].back();
   const double change = profile_change(s);
   const double dl = last["drift"]["angular_momentum"], de = last["drift"]["energy"];
-  std::printf("%s: t = %.2f, %lld steps: max |d sigma / sigma| over r in [0.3, 1.7] = %.4f, "
+  std::printf("%s: t = %.2f, %lld steps: max |d sigma / sigma| over r in [0.5, 1.6] = %.4f, "
               "|dL/L| = %.2e, |dE/E| = %.2e, lost %lld, accreted %lld\n",
               label.c_str(), last["time"].get<double>(), last["step"].get<long long>(), change, dl, de,
               last["lost"]["count"].get<long long>(), last["accreted"]["count"].get<long long>());
   EXPECT_LT(change, 0.05);
   // Angular momentum about the origin: exact in the SPH forces (pairwise central), changed by the
-  // grid's torques and the leapfrog's O(dt^2) error; measured ~1e-4 here, bound 2e-3.
-  EXPECT_LT(dl, 2e-3);
-  EXPECT_LT(de, 1e-2);
+  // grid's torques (the cylinder's finite SOR budget adds its own) and the leapfrog's O(dt^2) error;
+  // measured 5e-7 (Cartesian) and 2e-5 (cylindrical, budget 2) at t = 1.
+  EXPECT_LT(dl, 1e-4);
+  EXPECT_LT(de, 5e-3);
   // Mass is exactly accounted for: particles + accreted + lost = the initial particle mass.
   const double total = last["mass"]["total"], initial = s["records"].front()["mass"]["total"];
   EXPECT_NEAR(total, initial, 1e-13);

@@ -25,9 +25,9 @@ struct Budget {
 // Totals over the particles (self-gravity energy counted half: sum m (phi_self / 2 + phi_central)).
 Budget particle_budget(const Particles& p, const Hydro& hydro);
 
-// Bins of equal width on [0, r_max]. sigma: the mass-weighted mean of the particles' SPH sigma in
-// each annulus (smooth even where the initial rings of particles alias with the bins); sigma_mass:
-// the annulus's particle mass over its area.
+// Bins of equal width on [0, r_max]. sigma: the azimuthal mean of the SPH field
+// sigma(x) = sum_j m_j W(|x - x_j|, h_j) on 256 points of each bin's central circle (smooth even where
+// the initial rings of particles alias with the bins); sigma_mass: the annulus's mass over its area.
 struct RadialProfile {
   std::vector<double> r, sigma, sigma_mass;
 };
