@@ -108,6 +108,22 @@ nlohmann::json Diagnostics::axes() const {
 nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
                                    const Tally& accreted, const Tally& lost, double time) const {
   const RadialProfile prof = azimuthal_average(p, scene_.r_max, static_cast<int>(scene_.bins));
+  // Rotation v_phi(r) and T*(r) = p*/sigma, mass-weighted per bin: kappa and c for the WKB estimates.
+  const int nb = static_cast<int>(scene_.bins);
+  std::vector<double> vphi(nb, 0.0), temp(nb, 0.0), w(nb, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    const int k = static_cast<int>(r / scene_.r_max * nb);
+    if (k >= nb || r == 0) continue;
+    vphi[k] += p.m[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) / r;
+    temp[k] += p.m[i] * p.pressure[i] / p.sigma[i];
+    w[k] += p.m[i];
+  }
+  for (int k = 0; k < nb; ++k)
+    if (w[k] > 0) {
+      vphi[k] /= w[k];
+      temp[k] /= w[k];
+    }
   // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
   constexpr int modes = 16;
   const int fb = static_cast<int>(scene_.fourier_bins);
@@ -148,6 +164,8 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       {"particles", p.size()},
       {"sigma_r", prof.sigma},
       {"sigma_r_mass", prof.sigma_mass},
+      {"vphi_r", vphi},
+      {"temperature_r", temp},
       {"ring_amplitude", ring_amplitudes(prof, disk_)},
       {"fourier", fourier},
       {"clumps", clumps(p)},

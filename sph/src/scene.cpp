@@ -190,6 +190,7 @@ Scene extract(const toml::table& t) {
   s.bins = r.integer("diagnostics.bins");
   s.fourier_bins = r.integer("diagnostics.fourier_bins");
   s.clump_sigma = r.num("diagnostics.clump_sigma");
+  s.diagnostics_every = r.num("diagnostics.every");
 
   check_positive("disk.mass", s.disk_mass);
   check_positive("disk.radius", s.disk_radius);
@@ -235,6 +236,7 @@ Scene extract(const toml::table& t) {
   require(s.bins >= 2 && s.bins <= 100000, "scene: diagnostics.bins must be 2 .. 1e5");
   require(s.fourier_bins >= 1 && s.fourier_bins <= 10000, "scene: diagnostics.fourier_bins must be 1 .. 1e4");
   check_positive("diagnostics.clump_sigma", s.clump_sigma);
+  check_non_negative("diagnostics.every", s.diagnostics_every);
   // The disk must fit where particles are kept, with room for the rim to move.
   if (s.solver != "none")
     require(s.disk_radius < s.kept_radius(),

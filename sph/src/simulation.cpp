@@ -225,10 +225,10 @@ double Simulation::drift_lz() const {
 }
 
 void Simulation::write_output(const std::filesystem::path& out, const std::string& file) {
-  write_snapshot(out / file, snapshot(), omp_get_max_threads());
+  if (!file.empty()) write_snapshot(out / file, snapshot(), omp_get_max_threads());
   nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
   rec["step"] = state_.step;
-  rec["snapshot"] = file;
+  rec["snapshot"] = file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file);
   rec["gravity"] = {{"iterations_last_step", last_iterations_}, {"iterations_total", state_.gravity_iterations},
                     {"iterations_per_step", state_.step ? double(state_.gravity_iterations) / state_.step : 0.0}};
   rec["drift"] = {{"energy", drift_energy()}, {"angular_momentum", drift_lz()}};
@@ -277,6 +277,10 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   auto last_print = start;
   const double t_start = state_.time;
   const bool tty = isatty(2);
+  // Diagnostics-only records each time t passes a multiple of diagnostics.every (the state is not
+  // touched, so restarts stay exact).
+  const double every = scene_.diagnostics_every;
+  double next_record = every > 0 ? (std::floor(state_.time / every + 1e-9) + 1) * every : INFINITY;
   RunStatus status = RunStatus::finished;
   message_.clear();
   while (state_.output < static_cast<std::int64_t>(times_.size())) {
@@ -302,7 +306,10 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
       state_.time = target;
       ++state_.output;
       write_output(out, fmt::format("snapshot_{:04d}.h5", state_.output));
+    } else if (state_.time >= next_record) {
+      write_output(out, "");
     }
+    while (state_.time >= next_record - 1e-12 * next_record) next_record += every;
     if ((land || state_.step % 50 == 0) && !scene_.ignore_drift) {
       const double de = drift_energy(), dl = drift_lz();
       if (de > scene_.max_energy_drift || dl > scene_.max_angmom_drift) {

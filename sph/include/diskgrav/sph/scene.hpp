@@ -30,7 +30,7 @@ struct Scene {
   std::int64_t max_steps = 0;
   bool ignore_drift = false;
   // [diagnostics]
-  double r_max = 0, clump_sigma = 0;
+  double r_max = 0, clump_sigma = 0, diagnostics_every = 0;
   std::int64_t bins = 0, fourier_bins = 0;
 
   // The merged TOML (default + file + overrides) that produced this scene: snapshots keep it so a

@@ -57,6 +57,7 @@ class Simulation {
  private:
   void compute_forces();
   void remove_particles();
+  // A snapshot named `file` (none if empty) and a diagnostics record, diagnostics.json rewritten.
   void write_output(const std::filesystem::path& out, const std::string& file);
   double drift_energy() const;
   double drift_lz() const;

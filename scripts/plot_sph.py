@@ -1,0 +1,183 @@
+#!/usr/bin/env python3
+"""Figures of the SPH runs (issue 4), read from the HDF5 snapshots and diagnostics.json of each run folder:
+
+  fig1.png   log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run (like the paper's Fig. 1)
+  fig2.png   azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25; the paper's Fig. 2)
+  fig2.json  {"runs": [{"scene", "solver", "h", "particles", "r", "sigma", "ring_amplitude", ...}]}
+  growth.png ring amplitudes against time, with the local WKB growth rates for c^2 = T and gamma T
+  growth.json / growth.md  measured growth rates (fit window fixed below) against the WKB estimates
+
+Usage: /usr/bin/python3 scripts/plot_sph.py OUT_DIR RUN_DIR [RUN_DIR ...]
+"""
+import hashlib, json, math, os, sys
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+FIG1_TIMES = [5.0, 7.5, 8.75, 10.0]
+FIG2_TIME = 5.0
+# Growth fit window, fixed before the runs: amplitudes between t = 1 and t = 4 (after the start-up
+# transient, before the rings saturate by t = 5 in the paper).
+FIT_WINDOW = (1.0, 4.0)
+
+
+def load_run(d):
+    s = json.load(open(os.path.join(d, "diagnostics.json")))
+    snaps = {}
+    for n in sorted(os.listdir(d)):
+        if n.startswith("snapshot_") and n.endswith(".h5"):
+            with h5py.File(os.path.join(d, n)) as f:
+                snaps[round(float(f.attrs["time"]), 6)] = os.path.join(d, n)
+    return s, snaps
+
+
+def grid_step(series):
+    opts = series["solver_options"]
+    toml = series["scene_toml"]
+    if series["solver"] == "cartesian":
+        for line in toml.splitlines():
+            if line.strip().startswith("cell"):
+                return float(line.split("=")[1])
+    if series["solver"] == "cylindrical":
+        for line in toml.splitlines():
+            if line.strip().startswith("hr"):
+                return float(line.split("=")[1])
+    return None
+
+
+def label(series, particles):
+    h = grid_step(series)
+    return f"{series['scene']} ({series['solver']} h={h}, N={particles})"
+
+
+def record_at(series, t):
+    best = min(series["records"], key=lambda r: abs(r["time"] - t))
+    return best if abs(best["time"] - t) < 1e-6 else None
+
+
+def sigma_map(path, extent=2.3, n=300):
+    with h5py.File(path) as f:
+        x, y, m, s = f["x"][:], f["y"][:], f["m"][:], f["sigma"][:]
+    w, xe, ye = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m)
+    ws, _, _ = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m * s)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = ws / w
+    return np.log10(mean.T)
+
+
+def wkb_rates(series):
+    """Local WKB growth rate at each ring centre from the t = 0 profile: with F(k) = 1 (the unsoftened
+    thin disk) s^2 = max_k (2 pi G sigma k - c^2 k^2) - kappa^2 = (pi G sigma)^2 / c^2 - kappa^2 at
+    k = pi G sigma / c^2, lambda = 2 c^2 / (G sigma); kappa^2 = (1/r^3) d(r^4 Omega^2)/dr from v_phi(r)."""
+    rec = series["records"][0]
+    r = np.array(series["axes"]["r"])
+    sig = np.array(series["axes"]["sigma_unperturbed"])
+    vphi = np.array(rec["vphi_r"])
+    T = np.array(rec["temperature_r"])
+    gamma = float([l for l in series["scene_toml"].splitlines() if l.strip().startswith("gamma")][0].split("=")[1])
+    ok = vphi > 0
+    omega2 = np.where(ok, (vphi / np.maximum(r, 1e-9)) ** 2, np.nan)
+    kappa2 = np.gradient(r ** 4 * omega2, r) / r ** 3
+    out = []
+    for c in series["axes"]["ring_centres"]:
+        k = int(np.argmin(abs(r - c)))
+        sl = slice(max(0, k - 3), k + 4)  # smooth over +-3 bins
+        row = {"r": c, "sigma": float(sig[k]), "kappa2": float(np.nanmean(kappa2[sl])), "T": float(np.nanmean(T[sl]))}
+        for name, c2 in (("c2=T", row["T"]), ("c2=gamma*T", gamma * row["T"])):
+            s2 = (math.pi * row["sigma"]) ** 2 / c2 - row["kappa2"]
+            row[name] = {"growth_rate": math.sqrt(s2) if s2 > 0 else 0.0,
+                         "wavelength": 2 * c2 / row["sigma"],
+                         "Q": math.sqrt(max(row["kappa2"], 0) * c2) / (math.pi * row["sigma"])}
+        out.append(row)
+    return out
+
+
+def fit_growth(series):
+    t = np.array([r["time"] for r in series["records"]])
+    a = np.array([r["ring_amplitude"] for r in series["records"]])
+    sel = (t >= FIT_WINDOW[0]) & (t <= FIT_WINDOW[1])
+    rates = []
+    for k in range(a.shape[1]):
+        y = a[sel, k]
+        good = y > 0
+        if good.sum() >= 3:
+            rates.append(float(np.polyfit(t[sel][good], np.log(y[good]), 1)[0]))
+        else:
+            rates.append(None)
+    return rates
+
+
+def main():
+    out, runs = sys.argv[1], sys.argv[2:]
+    os.makedirs(out, exist_ok=True)
+    loaded = [(d,) + load_run(d) for d in runs]
+
+    # Fig. 1
+    fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
+    for row, (d, s, snaps) in enumerate(loaded):
+        particles = s["records"][0]["particles"]
+        for col, t in enumerate(FIG1_TIMES):
+            ax = axes[row][col]
+            ax.set_xticks([]); ax.set_yticks([])
+            path = snaps.get(round(t, 6))
+            if path is None:
+                ax.text(0.5, 0.5, f"t = {t}: not reached", ha="center", va="center", transform=ax.transAxes)
+                continue
+            im = ax.imshow(sigma_map(path), origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-3, vmax=0,
+                           cmap="inferno")
+            ax.set_title(f"t = {t}", fontsize=9)
+        axes[row][0].set_ylabel(label(s, particles), fontsize=8)
+    fig.colorbar(im if 'im' in dir() else None, ax=axes, shrink=0.6, label="log10 sigma")
+    fig.savefig(os.path.join(out, "fig1.png"), dpi=110)
+    plt.close(fig)
+
+    # Fig. 2
+    fig2 = {"runs": []}
+    plt.figure(figsize=(6, 4))
+    for d, s, snaps in loaded:
+        rec = record_at(s, FIG2_TIME)
+        if rec is None:
+            continue
+        r = s["axes"]["r"]
+        plt.plot(r, rec["sigma_r"], label=label(s, rec["particles"]))
+        fig2["runs"].append({"scene": s["scene"], "solver": s["solver"], "h": grid_step(s),
+                             "particles": s["records"][0]["particles"], "time": rec["time"], "r": r,
+                             "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
+                             "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+                             "git_commit": s["provenance"]["git_commit"]})
+    if fig2["runs"]:
+        plt.plot(loaded[0][1]["axes"]["r"], loaded[0][1]["axes"]["sigma_unperturbed"], "k:", label="t = 0 (Maclaurin)")
+    plt.xlim(0, 2); plt.ylim(0, 0.25); plt.xlabel("r"); plt.ylabel("sigma"); plt.legend(fontsize=7)
+    plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME}")
+    plt.tight_layout(); plt.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close()
+    json.dump(fig2, open(os.path.join(out, "fig2.json"), "w"), indent=1)
+
+    # Ring growth against local WKB estimates.
+    growth = {"fit_window": FIT_WINDOW, "runs": []}
+    plt.figure(figsize=(6, 4))
+    lines = ["| run | ring r | measured rate | WKB c^2=T | WKB c^2=gamma T | Q (gamma T) | lambda (gamma T) |",
+             "|---|---|---|---|---|---|---|"]
+    for d, s, snaps in loaded:
+        t = [r["time"] for r in s["records"]]
+        a = np.array([r["ring_amplitude"] for r in s["records"]])
+        rates, wkb = fit_growth(s), wkb_rates(s)
+        growth["runs"].append({"scene": s["scene"], "measured": rates, "wkb": wkb})
+        for k, row in enumerate(wkb):
+            plt.semilogy(t, np.maximum(a[:, k], 1e-5), label=f"{s['scene']} r={row['r']}")
+            m = "-" if rates[k] is None else f"{rates[k]:.2f}"
+            lines.append(f"| {s['scene']} | {row['r']} | {m} | {row['c2=T']['growth_rate']:.2f} | "
+                         f"{row['c2=gamma*T']['growth_rate']:.2f} | {row['c2=gamma*T']['Q']:.2f} | "
+                         f"{row['c2=gamma*T']['wavelength']:.2f} |")
+    plt.axvspan(*FIT_WINDOW, color="0.9")
+    plt.xlabel("t"); plt.ylabel("ring amplitude (sigma peak - Maclaurin)"); plt.legend(fontsize=6)
+    plt.tight_layout(); plt.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close()
+    json.dump(growth, open(os.path.join(out, "growth.json"), "w"), indent=1)
+    open(os.path.join(out, "growth.md"), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
