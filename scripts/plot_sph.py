@@ -78,14 +78,15 @@ def wkb_rates(series):
     vphi = np.array(rec["vphi_r"])
     T = np.array(rec["temperature_r"])
     gamma = float([l for l in series["scene_toml"].splitlines() if l.strip().startswith("gamma")][0].split("=")[1])
-    ok = vphi > 0
-    omega2 = np.where(ok, (vphi / np.maximum(r, 1e-9)) ** 2, np.nan)
-    kappa2 = np.gradient(r ** 4 * omega2, r) / r ** 3
+    ok = vphi > 0  # bins holding particles
     out = []
     for c in series["axes"]["ring_centres"]:
         k = int(np.argmin(abs(r - c)))
-        sl = slice(max(0, k - 3), k + 4)  # smooth over +-3 bins
-        row = {"r": c, "sigma": float(sig[k]), "kappa2": float(np.nanmean(kappa2[sl])), "T": float(np.nanmean(T[sl]))}
+        # kappa^2 = (1/r^3) d(j^2)/dr, j = r v_phi, from a straight-line fit of j^2 within +-0.15 of the
+        # centre (bins without particles left out); sigma, T from the unperturbed disk at t = 0.
+        sel = ok & (abs(r - c) < 0.15)
+        slope = np.polyfit(r[sel], (r[sel] * vphi[sel]) ** 2, 1)[0]
+        row = {"r": c, "sigma": float(sig[k]), "kappa2": float(slope / c ** 3), "T": float(np.mean(T[sel]))}
         for name, c2 in (("c2=T", row["T"]), ("c2=gamma*T", gamma * row["T"])):
             s2 = (math.pi * row["sigma"]) ** 2 / c2 - row["kappa2"]
             row[name] = {"growth_rate": math.sqrt(s2) if s2 > 0 else 0.0,
