@@ -6,6 +6,7 @@
   fig2.json  {"runs": [{"scene", "solver", "h", "particles", "r", "sigma", "ring_amplitude", ...}]}
   growth.png ring amplitudes against time, with the local WKB growth rates for c^2 = T and gamma T
   growth.json / growth.md  measured growth rates (fit window fixed below) against the WKB estimates
+  sor_cost.png  cylindrical runs: SOR sweeps and the residual left after them per step, against clumps
 
 Usage: /usr/bin/python3 scripts/plot_sph.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
@@ -58,14 +59,17 @@ def record_at(series, t):
     return best if abs(best["time"] - t) < 1e-6 else None
 
 
-def sigma_map(path, extent=2.3, n=300):
+def sigma_map(path, extent=2.3, n=400):
+    """log10 sigma on an n x n image: particle mass per pixel, smoothed by a Gaussian of the median
+    smoothing length's scale (the SPH kernel's standard deviation is about h / 3)."""
+    from scipy.ndimage import gaussian_filter
     with h5py.File(path) as f:
-        x, y, m, s = f["x"][:], f["y"][:], f["m"][:], f["sigma"][:]
-    w, xe, ye = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m)
-    ws, _, _ = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m * s)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        mean = ws / w
-    return np.log10(mean.T)
+        x, y, m, h = f["x"][:], f["y"][:], f["m"][:], f["h"][:]
+    px = 2 * extent / n
+    w, _, _ = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m)
+    sig = gaussian_filter(w / px ** 2, sigma=max(np.median(h) / 3 / px, 0.5))
+    with np.errstate(divide="ignore"):
+        return np.log10(sig.T)
 
 
 def wkb_rates(series):
@@ -117,6 +121,7 @@ def main():
     loaded = [(d,) + load_run(d) for d in runs]
 
     # Fig. 1
+    im = None
     fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
     for row, (d, s, snaps) in enumerate(loaded):
         particles = s["records"][0]["particles"]
@@ -127,11 +132,12 @@ def main():
             if path is None:
                 ax.text(0.5, 0.5, f"t = {t}: not reached", ha="center", va="center", transform=ax.transAxes)
                 continue
-            im = ax.imshow(sigma_map(path), origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-3, vmax=0,
+            im = ax.imshow(sigma_map(path), origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-2.5, vmax=-0.5,
                            cmap="inferno")
             ax.set_title(f"t = {t}", fontsize=9)
         axes[row][0].set_ylabel(label(s, particles), fontsize=8)
-    fig.colorbar(im if 'im' in dir() else None, ax=axes, shrink=0.6, label="log10 sigma")
+    if im is not None:
+        fig.colorbar(im, ax=axes, shrink=0.6, label="log10 sigma")
     fig.savefig(os.path.join(out, "fig1.png"), dpi=110)
     plt.close(fig)
 
@@ -155,6 +161,21 @@ def main():
     plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME}")
     plt.tight_layout(); plt.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close()
     json.dump(fig2, open(os.path.join(out, "fig2.json"), "w"), indent=1)
+
+    # The paper's cost argument: SOR work of the cylindrical solver against the number of clumps.
+    cyl = [(d, s) for d, s, _ in loaded if s["solver"] == "cylindrical"]
+    if cyl:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for d, s in cyl:
+            recs = [r for r in s["records"] if r["step"] > 0]
+            t = [r["time"] for r in recs]
+            ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs], label="residual after the step's sweeps")
+            ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label="sweeps in the last step")
+            ax2 = ax.twinx()
+            ax2.plot(t, [r["clumps"] for r in recs], "k--", label="clumps")
+            ax2.set_ylabel("clumps (sigma > clump_sigma)")
+        ax.set_xlabel("t"); ax.legend(fontsize=7, loc="upper left")
+        fig.tight_layout(); fig.savefig(os.path.join(out, "sor_cost.png"), dpi=110); plt.close(fig)
 
     # Ring growth against local WKB estimates.
     growth = {"fit_window": FIT_WINDOW, "runs": []}

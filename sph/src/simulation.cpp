@@ -111,6 +111,7 @@ void Simulation::compute_forces() {
   hydro_.forces(particles_);
   const SolveReport* r = gravity_.add_accelerations(particles_);
   last_iterations_ = r ? r->iterations : 0;
+  last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
 }
 
@@ -229,7 +230,10 @@ void Simulation::write_output(const std::filesystem::path& out, const std::strin
   nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
   rec["step"] = state_.step;
   rec["snapshot"] = file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file);
-  rec["gravity"] = {{"iterations_last_step", last_iterations_}, {"iterations_total", state_.gravity_iterations},
+  // In budget mode the sweeps are fixed and the residual left after them is what grows with the
+  // number of dense regions (the paper's cost argument); in tolerance mode the sweeps grow.
+  rec["gravity"] = {{"iterations_last_step", last_iterations_}, {"residual_last_step", last_residual_},
+                    {"iterations_total", state_.gravity_iterations},
                     {"iterations_per_step", state_.step ? double(state_.gravity_iterations) / state_.step : 0.0}};
   rec["drift"] = {{"energy", drift_energy()}, {"angular_momentum", drift_lz()}};
   // Growth rate of each ring amplitude since the previous output, ln(A / A_prev) / (t - t_prev).

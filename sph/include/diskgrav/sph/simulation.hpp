@@ -73,6 +73,7 @@ class Simulation {
   nlohmann::json initial_, series_;
   std::vector<double> times_;
   long last_iterations_ = 0;
+  double last_residual_ = 0;  // the solver's relative residual after the last step's solve
   std::string message_;
 };
 
