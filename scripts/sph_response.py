@@ -3,8 +3,9 @@
 differs from the exact thin-disk potential of the same density (issue 4, "ring growth against linear
 theory": F enters omega^2 = kappa^2 - 2 pi G sigma |k| F(k) + c^2 k^2).
 
-Density: b + sigma1(r) and b, b = 1 for r < 3 (the solvers take no negative density and the cylinder's
-multipole boundary needs its outer ring empty; the difference is sigma1's), sigma1 = cos(k (r - r0)) exp(-((r - r0) / L)^2), r0 = 1.2, L = max(2 lambda, 0.15), sampled
+Density: b + sigma1(r) and b, b = 1 for r < 3.5 (the solvers take no negative density and the cylinder's
+multipole boundary needs its outer ring empty; the difference is sigma1's),
+sigma1 = cos(k (r - r0)) exp(-((r - r0) / L)^2), r0 = 1.2, L = min(max(2 lambda, 0.15), 0.5), sampled
 at the cell centres and written as the /sigma input of `diskgrav potential` (Cartesian h = 0.016 on
 [-4, 4]^2 with the paper kernel; cylindrical hr = 0.02, nphi = 256, radius 4, direct method). The grid's
 Phi is read with the solver's own interpolation (the particles' path) at 256 points on the circle r0
@@ -28,7 +29,8 @@ CELLS = [2, 3, 4, 6, 8, 12, 16, 24, 32]
 
 
 def ring(r, k, L):
-    return np.cos(k * (r - R0)) * np.exp(-((r - R0) / L) ** 2)
+    # Cut at 4.5 L (below 2e-9; r0 + 4.5 L <= 3.45), so that b + sigma1 is never negative where b = 0.
+    return np.where(abs(r - R0) < 4.5 * L, np.cos(k * (r - R0)) * np.exp(-((r - R0) / L) ** 2), 0.0)
 
 
 def exact_phi(k, L):
@@ -54,19 +56,21 @@ def grid_phi_of(exe, solver, k, L, tmp, wave):
             c = -4 + (np.arange(n) + 0.5) * h
             X, Y = np.meshgrid(c, c)
             rr = np.hypot(X, Y)
-            f["sigma"] = np.where(rr < 3, 1.0, 0.0) + wave * ring(rr, k, L)
+            f["sigma"] = np.where(rr < 3.5, 1.0, 0.0) + wave * ring(rr, k, L)
             f.attrs.update({"grid": "cartesian", "x0": -4.0, "y0": -4.0, "hx": h, "hy": h})
         else:
             nr, nphi, hr = 200, 256, 0.02
             rc = (np.arange(nr) + 0.5) * hr
-            f["sigma"] = np.tile(np.where(rc < 3, 1.0, 0.0) + wave * ring(rc, k, L), (nphi, 1))
+            f["sigma"] = np.tile(np.where(rc < 3.5, 1.0, 0.0) + wave * ring(rc, k, L), (nphi, 1))
             f.attrs.update({"grid": "cylindrical", "hr": hr})
     th = 2 * math.pi * (np.arange(256) + 0.37) / 256
     with h5py.File(pts, "w") as f:
         f["points"] = np.stack([R0 * np.cos(th), R0 * np.sin(th)], axis=1)
     args = [exe, "potential", "--input", inp, "--output", out, "--sample", pts, "--planner", "estimate"]
     args += ["--kernel", "paper"] if solver == "cartesian" else ["--method", "direct"]
-    subprocess.run(args, check=True, capture_output=True)
+    done = subprocess.run(args, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"sph_response: {' '.join(args)}: {done.stderr.strip()}")
     with h5py.File(out) as f:
         return float(np.mean(f["phi_at"][:]))
 
@@ -87,7 +91,7 @@ def main():
         for solver, h in (("cartesian", 0.016), ("cylindrical", 0.02)):
             for n in CELLS:
                 lam = n * h
-                k, L = 2 * math.pi / lam, max(2 * lam, 0.15)
+                k, L = 2 * math.pi / lam, min(max(2 * lam, 0.15), 0.5)
                 F = grid_phi(exe, solver, k, L, tmp) / exact_phi(k, L)
                 rows[solver].append({"cells_per_wavelength": n, "wavelength": lam, "k": k, "F": F})
                 print(flush=True, *[f"{solver:11s} {n:3d} cells/lambda  lambda = {lam:.3f}  F = {F:.4f}"])
