@@ -2,7 +2,6 @@
 #include "diskgrav/sph/gravity_coupling.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/cylindrical_solver.hpp"

@@ -64,6 +64,16 @@ with tempfile.TemporaryDirectory() as tmp:
     with h5py.File(os.path.join(out, "snapshot_0002.h5")) as a, h5py.File(os.path.join(out2, "snapshot_0002.h5")) as b:
         check((a["x"][:] == b["x"][:]).all() and (a["vy"][:] == b["vy"][:]).all(), "restart is bit-exact")
 
+    # A drift past its bound stops the run with exit 4 and a message naming the drift.
+    out4 = os.path.join(tmp, "drift")
+    r = run([hot, "--out", out4, "--quiet", "--set", "particles=800", "--set", "t_end=0.06",
+             "--set", "run.max_energy_drift=1e-15"])
+    check(r.returncode == 4, f"drift: exit {r.returncode}")
+    check("total energy drifted" in r.stderr and "ignore_drift" in r.stderr, f"drift message: {r.stderr!r}")
+    r = run([hot, "--out", out4 + "b", "--quiet", "--set", "particles=800", "--set", "t_end=0.06",
+             "--set", "run.max_energy_drift=1e-15", "--set", "ignore_drift=true"])
+    check(r.returncode == 0, f"ignore_drift: exit {r.returncode}")
+
     # Ctrl-C during a long run: exit 130, every snapshot complete and readable, no temporary files.
     out3 = os.path.join(tmp, "interrupted")
     p = subprocess.Popen([exe, "sph", hot, "--out", out3, "--quiet", "--set", "particles=2000", "--set", "t_end=100",

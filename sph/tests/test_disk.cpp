@@ -115,7 +115,8 @@ TEST(HotDisk, CylindricalKeepsProfileAndAngularMomentum) {
   hot_disk_stays({"t_end=1", "run.outputs=[0.5]", "gravity.solver=cylindrical"}, "hot-disk cylindrical");
 }
 
-TEST(Restart, CartesianContinuesBitForBit) { restart_is_exact({}, "cartesian"); }
+// Diagnostics-only records in between must not touch the state.
+TEST(Restart, CartesianContinuesBitForBit) { restart_is_exact({"diagnostics.every=0.03"}, "cartesian"); }
 
 TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
   restart_is_exact({"gravity.solver=cylindrical", "gravity.budget=1"}, "cylindrical");
