@@ -48,7 +48,9 @@ def rank_rows(a, out):
         with open(path) as f:
             for r in json.load(f)["rows"]:
                 seconds = r.get("median_solve_seconds") or r.get("solve_seconds")
-                rows.append({"solver": f"cartesian MPI ({r['transform']}), {scaling} scaling", "n": r["n"],
+                kind = ("cartesian serial solver (no MPI)" if r["transform"] == "serial"
+                        else f"cartesian MPI ({r['transform']})")
+                rows.append({"solver": f"{kind}, {scaling} scaling", "n": r["n"],
                              "threads": 1, "ranks": r["ranks"], "seconds": seconds, "fftw_pair_seconds": None,
                              "peak_rss_bytes": int(max(r["peak_rss_bytes_per_rank"])),
                              "oversubscribed": r["oversubscribed"], "scaling": scaling,
@@ -88,7 +90,7 @@ def main():
             pair_s, pair, context = bench(a.build, pair_name, n, planner, reps)
             solve_s, solve, _ = bench(a.build, solve_name, n, planner, reps)
             row = {"solver": "cartesian (lattice kernel)", "precision": precision, "n": n,
-                   "threads": int(solve["threads"]), "ranks": 1, "seconds": solve_s,
+                   "threads": int(solve["solver_threads"]), "ranks": 1, "seconds": solve_s,
                    "fftw_pair_seconds": pair_s, "peak_rss_bytes": int(solve["peak_rss_bytes"]),
                    "fftw_pair_peak_rss_bytes": int(pair["peak_rss_bytes"]), "planner": planner,
                    "plans_seconds": solve.get("plans_seconds"),
@@ -102,7 +104,7 @@ def main():
     if not a.skip_scipy and os.path.exists(os.path.join(a.root, "scripts", "scipy_convolve.py")):
         scipy_json = os.path.join(out, "scipy_rows.json")
         subprocess.run(["/usr/bin/python3", os.path.join(a.root, "scripts", "scipy_convolve.py"),
-                        "--sizes", ",".join(str(n) for n in sizes if 512 <= n <= 2048) or "512",
+                        "--sizes", "512,1024,2048",  # the range; scipy beyond 2048 takes minutes
                         "--build", a.build, "--json", scipy_json], check=True)
         with open(scipy_json) as f:
             runs += json.load(f)

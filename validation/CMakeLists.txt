@@ -14,8 +14,9 @@ add_executable(diskgrav
   src/accuracy_command.cpp
   src/stability_command.cpp
   src/world.cpp
+  src/sph_command.cpp
 )
-target_link_libraries(diskgrav PRIVATE diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
+target_link_libraries(diskgrav PRIVATE diskgrav_sph diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
 if(DISKGRAV_MPI)
   target_link_libraries(diskgrav PRIVATE diskgrav_mpi)
   target_compile_definitions(diskgrav PRIVATE DISKGRAV_HAVE_MPI)

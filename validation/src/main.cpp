@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   diskgrav::add_potential_command(app);
   diskgrav::add_accuracy_command(app);
   diskgrav::add_stability_command(app);
+  diskgrav::add_sph_command(app);
   int parse_code = -1;
   try {
     diskgrav::on_every_rank([&] {
