@@ -21,15 +21,11 @@ using namespace diskgrav::bench;
 template <class Solver>
 std::vector<double> sampled_density(const Solver& solver) {
   const CartesianGrid& g = solver.grid();
-  const bool average = solver.sampling() == Sampling::cell_average;
   std::vector<double> sigma(g.cells());
 #pragma omp parallel for schedule(dynamic, 16)
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
-      sigma[static_cast<std::size_t>(j) * g.nx + i] =
-          average ? workload_disk().cell_average(xa, xa + g.hx, ya, ya + g.hy) : workload_disk().sigma(g.xc(i), g.yc(j));
-    }
+    for (int i = 0; i < g.nx; ++i)
+      sigma[static_cast<std::size_t>(j) * g.nx + i] = cartesian_cell_sample(workload_disk(), g, solver.sampling(), i, j);
   return sigma;
 }
 

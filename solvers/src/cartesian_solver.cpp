@@ -21,16 +21,6 @@
 
 namespace diskgrav {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point& t) {
-  const auto now = Clock::now();
-  const double s = std::chrono::duration<double>(now - t).count();
-  t = now;
-  return s;
-}
-}  // namespace
-
 AccelMethod parse_accel(std::string_view name) {
   if (name == "fd") return AccelMethod::finite_difference;
   if (name == "kernel") return AccelMethod::kernel;
@@ -77,7 +67,7 @@ BasicCartesianSolver<Real>::BasicCartesianSolver(const CartesianGrid& grid, cons
   require_memory(memory_bytes(grid_, options_),
                  "Cartesian grid " + std::to_string(grid_.nx) + " x " + std::to_string(grid_.ny) +
                      " with accel=" + std::string(accel_method_name(options_.accel)));
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   threads_ = Fftw::resolve_threads(options_.threads);
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   stride_ = 2 * (nx + 1);
@@ -87,12 +77,12 @@ BasicCartesianSolver<Real>::BasicCartesianSolver(const CartesianGrid& grid, cons
   if (kernel_accel) product_ = Buffer(padded_rows_ * stride_);
   plan_transforms();
   Fftw::save_wisdom(options_.planner);
-  setup_report_.add_phase("plans", seconds_since(t));
+  setup_report_.add_phase("plans", lap_seconds(t));
   compute_kernel_spectra();
   phi_.assign(grid_.cells(), 0.0);
   gx_.assign(grid_.cells(), 0.0);
   gy_.assign(grid_.cells(), 0.0);
-  setup_report_.add_phase("kernel-spectrum", seconds_since(t));
+  setup_report_.add_phase("kernel-spectrum", lap_seconds(t));
 }
 
 template <class Real>
@@ -208,15 +198,10 @@ Vec2 BasicCartesianSolver<Real>::cell_centre(std::size_t cell) const {
 template <class Real>
 void BasicCartesianSolver<Real>::load_profile(const DensityField& field) {
   const int nx = grid_.nx, ny = grid_.ny;
-  const bool average = sampling() == Sampling::cell_average;
   Real* w = work_.data();
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 4)
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double xa = grid_.x0 + i * grid_.hx, ya = grid_.y0 + j * grid_.hy;
-      w[padded(j, i)] = average ? field.cell_average(xa, xa + grid_.hx, ya, ya + grid_.hy)
-                                : field.sigma(grid_.xc(i), grid_.yc(j));
-    }
+    for (int i = 0; i < nx; ++i) w[padded(j, i)] = cartesian_cell_sample(field, grid_, sampling(), i, j);
   finish_load();
 }
 
@@ -374,18 +359,18 @@ void BasicCartesianSolver<Real>::extract(const Real* from, std::vector<double>& 
 template <class Real>
 const SolveReport& BasicCartesianSolver<Real>::solve() {
   report_.clear();
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   // Force kernels need the charge spectrum again: then the product goes to a second buffer.
   Real* out = options_.accel == AccelMethod::kernel ? product_.data() : work_.data();
   rows_forward_.execute();  // the ny charge rows; the other ny rows are zero and stay zero
-  report_.add_phase("forward-rows", seconds_since(t));
+  report_.add_phase("forward-rows", lap_seconds(t));
   potential_columns(out);   // column transforms, multiply, inverse column transforms, in cache
-  report_.add_phase("columns-multiply", seconds_since(t));
+  report_.add_phase("columns-multiply", lap_seconds(t));
   rows_backward_.execute_c2r(reinterpret_cast<Complex*>(out), out);  // only the ny wanted rows
-  report_.add_phase("inverse-rows", seconds_since(t));
+  report_.add_phase("inverse-rows", lap_seconds(t));
   bool finite = true;
   extract(out, phi_, finite);
-  report_.add_phase("extract", seconds_since(t));
+  report_.add_phase("extract", lap_seconds(t));
   if (!finite) throw SolveError("Cartesian solve produced a non-finite potential");
   solved_ = true;
   accel_report_.clear();
@@ -396,22 +381,22 @@ template <class Real>
 const SolveReport& BasicCartesianSolver<Real>::solve_accelerations() {
   if (!solved_) throw std::logic_error("solve_accelerations() before solve()");
   accel_report_.clear();
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   bool finite = true;
   if (options_.accel == AccelMethod::finite_difference) {
     difference_rows(grid_, phi_.data(), 0, 0, grid_.ny, gx_.data(), gy_.data(), threads_);
-    accel_report_.add_phase("differences", seconds_since(t));
+    accel_report_.add_phase("differences", lap_seconds(t));
   } else {
     Real* out = product_.data();
     for (int c = 0; c < 2; ++c) {
       force_columns(c, out);
-      accel_report_.add_phase(c == 0 ? "columns-multiply-x" : "columns-multiply-y", seconds_since(t));
+      accel_report_.add_phase(c == 0 ? "columns-multiply-x" : "columns-multiply-y", lap_seconds(t));
       rows_backward_.execute_c2r(reinterpret_cast<Complex*>(out), out);
-      accel_report_.add_phase(c == 0 ? "inverse-rows-x" : "inverse-rows-y", seconds_since(t));
+      accel_report_.add_phase(c == 0 ? "inverse-rows-x" : "inverse-rows-y", lap_seconds(t));
       bool ok = true;
       extract(out, c == 0 ? gx_ : gy_, ok);
       finite = finite && ok;
-      accel_report_.add_phase(c == 0 ? "extract-x" : "extract-y", seconds_since(t));
+      accel_report_.add_phase(c == 0 ? "extract-x" : "extract-y", lap_seconds(t));
     }
   }
   if (!finite) throw SolveError("Cartesian solve produced a non-finite acceleration");
@@ -442,6 +427,17 @@ std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, 
   if (options.precision == Precision::single_precision)
     return std::make_unique<CartesianSolverSingle>(grid, options);
   return std::make_unique<CartesianSolver>(grid, options);
+}
+
+double cartesian_cell_sample(const DensityField& field, const CartesianGrid& g, Sampling sampling, int i, int j) {
+  if (sampling == Sampling::point) return field.sigma(g.xc(i), g.yc(j));
+  const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
+  return field.cell_average(xa, xa + g.hx, ya, ya + g.hy);
+}
+
+double fftw_pair_seconds(Precision precision, int nx, int ny, Planner planner, int threads, int repeats) {
+  return precision == Precision::single_precision ? time_fftw_pair<float>(nx, ny, planner, threads, repeats)
+                                                  : time_fftw_pair<double>(nx, ny, planner, threads, repeats);
 }
 
 std::size_t cartesian_memory_bytes(const CartesianGrid& grid, const CartesianOptions& options) {

@@ -31,15 +31,7 @@
 namespace diskgrav {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 constexpr double pi = std::numbers::pi;
-
-double seconds_since(Clock::time_point& t) {
-  const auto now = Clock::now();
-  const double s = std::chrono::duration<double>(now - t).count();
-  t = now;
-  return s;
-}
 
 // Lines: 0 bottom (dz = 1), 1 interior (dz = 2), 2 top (dz = 3).
 int line_kind(int j, int nz) { return j == 0 ? 0 : j == nz - 1 ? 2 : 1; }
@@ -169,7 +161,7 @@ std::size_t CylindricalSolver::memory_bytes(const CylindricalGrid& grid, const C
 
 CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const CylindricalOptions& options)
     : domain_(resolve_domain(grid, options)), options_(options), control_(options.control) {
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   const int nr = grid.nr, nphi = grid.nphi, nz = domain_.nz;
   if (nphi % 2 != 0)
     throw InputError("nphi = " + std::to_string(nphi) + " must be even (the axis pairs phi with phi + pi)");
@@ -295,7 +287,7 @@ CylindricalSolver::CylindricalSolver(const CylindricalGrid& grid, const Cylindri
   // Planning may have written into the arrays.
   for (FftwBuffer* b : {&sigma_, &sigma_hat_, &side_, &side_hat_, &top_, &top_hat_, &plane_hat_, &phi_, &level_})
     std::fill_n(b->data(), b->size(), 0.0);
-  setup_seconds_ = seconds_since(t);
+  setup_seconds_ = lap_seconds(t);
 }
 
 CylindricalSolver::~CylindricalSolver() = default;
@@ -772,19 +764,19 @@ void CylindricalSolver::inverse_transform(double* out) {
 const SolveReport& CylindricalSolver::solve() {
   report_.clear();
   solved_ = false;
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   transform_density();
-  report_.add_phase("angular-fft", seconds_since(t));
+  report_.add_phase("angular-fft", lap_seconds(t));
   set_boundary_values();
   sources_ready_ = true;
-  report_.add_phase("boundary", seconds_since(t));
+  report_.add_phase("boundary", lap_seconds(t));
   solve_harmonics();
-  report_.add_phase("harmonics", seconds_since(t));
+  report_.add_phase("harmonics", lap_seconds(t));
   summarise_harmonics();
   plane_spectrum(options_.softening);
-  report_.add_phase("in-plane", seconds_since(t));
+  report_.add_phase("in-plane", lap_seconds(t));
   inverse_transform(phi_.data());
-  report_.add_phase("inverse-fft", seconds_since(t));
+  report_.add_phase("inverse-fft", lap_seconds(t));
   for (double v : phi_.span())
     if (!std::isfinite(v)) throw SolveError("cylindrical solve produced a non-finite potential");
   solved_ = true;
@@ -823,7 +815,7 @@ void CylindricalSolver::potential_at_height(double z, std::span<double> out) {
 const SolveReport& CylindricalSolver::solve_accelerations() {
   if (!solved_) throw std::logic_error("solve_accelerations() before solve()");
   accel_report_.clear();
-  auto t = Clock::now();
+  auto t = PhaseClock::now();
   const int nr = grid().nr, nphi = grid().nphi;
   const double hr = grid().hr, hphi = grid().hphi();
   const double* f = phi_.data();
@@ -842,7 +834,7 @@ const SolveReport& CylindricalSolver::solve_accelerations() {
       gphi_[c] = -(f[up + i] - f[down + i]) / (2 * hphi * grid().rc(i));
     }
   }
-  accel_report_.add_phase("differences", seconds_since(t));
+  accel_report_.add_phase("differences", lap_seconds(t));
   return accel_report_;
 }
 

@@ -220,16 +220,10 @@ Vec2 MpiCartesianSolver::cell_centre(std::size_t cell) const {
 }
 
 void MpiCartesianSolver::load_profile(const DensityField& field) {
-  const bool average = sampling() == Sampling::cell_average;
   double* w = work_.data();
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 4)
   for (int r = 0; r < rows_; ++r)
-    for (int i = 0; i < grid_.nx; ++i) {
-      const int j = row0_ + r;
-      const double xa = grid_.x0 + i * grid_.hx, ya = grid_.y0 + j * grid_.hy;
-      w[row_offset(r) + i] = average ? field.cell_average(xa, xa + grid_.hx, ya, ya + grid_.hy)
-                                     : field.sigma(grid_.xc(i), grid_.yc(j));
-    }
+    for (int i = 0; i < grid_.nx; ++i) w[row_offset(r) + i] = cartesian_cell_sample(field, grid_, sampling(), i, row0_ + r);
   finish_load();
 }
 

@@ -87,10 +87,9 @@ Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& g, double 
         ref.phi[c] = disk.phi(x, y);
         ref.g[c] = disk.accel(x, y);
       }
-      ref.sigma_point[c] = disk.sigma(x, y);
+      ref.sigma_point[c] = cartesian_cell_sample(disk, g, Sampling::point, i, j);
       ref.in_disk[c] = in_force_region(disk, x, y, ref.sigma_point[c]);
-      const double xa = g.x0 + i * g.hx, ya = g.y0 + j * g.hy;
-      ref.sigma_average[c] = disk.cell_average(xa, xa + g.hx, ya, ya + g.hy);
+      ref.sigma_average[c] = cartesian_cell_sample(disk, g, Sampling::cell_average, i, j);
     }
   return ref;
 }
@@ -298,7 +297,7 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
     if (b < 1) throw InputError("warm budget " + std::to_string(b) + " must be at least 1 sweep");
   if (!std::isfinite(cfg.warm_rotation)) throw InputError("the warm rotation must be finite");
   std::vector<AccuracyRow> rows;
-  std::map<std::pair<int, bool>, double> pair_seconds;  // (n, single precision)
+  std::map<std::pair<int, Precision>, double> pair_seconds;
   auto finish = [&](AccuracyRow row, const AnalyticDisk& disk) {
     row.mass_outside = disk.mass_outside_extent();
     set_orders(row, rows);
@@ -316,11 +315,8 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
               kernel.kind == KernelKind::softened ? reference_on(*disk, grid, kernel.softening) : Reference{};
           const Reference& ref = kernel.kind == KernelKind::softened ? softened : plain;
           for (Precision precision : cfg.precisions) {
-            const bool single = precision == Precision::single_precision;
-            double& pair = pair_seconds[{n, single}];
-            if (pair == 0)
-              pair = single ? time_fftw_pair<float>(2 * n, 2 * n, cfg.planner, cfg.threads, 3)
-                            : time_fftw_pair<double>(2 * n, 2 * n, cfg.planner, cfg.threads, 3);
+            double& pair = pair_seconds[{n, precision}];
+            if (pair == 0) pair = fftw_pair_seconds(precision, 2 * n, 2 * n, cfg.planner, cfg.threads, 3);
             AccuracyRow row = cartesian_row(*disk, n, grid, plain, ref, kernel, precision, cfg);
             row.fftw_pair_seconds = pair;
             finish(row, *disk);

@@ -251,11 +251,9 @@ void run_potential(const PotentialArgs& args) {
       if (backend.padded_nx == 0) {
         if (print) fmt::print(stderr, "median of 5 solves {:.4f} s (slowest rank of {})\n", times[2], world().size);
       } else {
-        const int px = static_cast<int>(backend.padded_nx), py = static_cast<int>(backend.padded_ny);
-        const Planner planner = parse_planner(args.planner);
-        const double pair = parse_precision(args.precision) == Precision::single_precision
-                                ? time_fftw_pair<float>(px, py, planner, args.threads)
-                                : time_fftw_pair<double>(px, py, planner, args.threads);
+        const double pair = fftw_pair_seconds(parse_precision(args.precision), static_cast<int>(backend.padded_nx),
+                                              static_cast<int>(backend.padded_ny), parse_planner(args.planner),
+                                              args.threads);
         if (print)
           fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, "
                      "median of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny,

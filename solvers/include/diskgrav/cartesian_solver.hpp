@@ -129,8 +129,14 @@ using CartesianSolverSingle = BasicCartesianSolver<float>;
 extern template class BasicCartesianSolver<double>;
 extern template class BasicCartesianSolver<float>;
 
+// sigma of cell (j, i) as a solver with this sampling sees it: the value at the cell centre or the
+// exact cell average (load_profile, and the benchmarks that precompute its density, use this).
+double cartesian_cell_sample(const DensityField& field, const CartesianGrid& grid, Sampling sampling, int i, int j);
+
 // The solver of options.precision behind the common interface, and the bytes it will hold.
 std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, const CartesianOptions& options);
 std::size_t cartesian_memory_bytes(const CartesianGrid& grid, const CartesianOptions& options);
+// time_fftw_pair (the reference every solve is divided by) in the transforms' precision.
+double fftw_pair_seconds(Precision precision, int nx, int ny, Planner planner, int threads, int repeats = 5);
 
 }  // namespace diskgrav
