@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""Figures of the SPH runs (issue 4), read from the HDF5 snapshots and diagnostics.json of each run folder:
+"""Figures of the SPH runs (issue 4), read from the HDF5 snapshots and diagnostics.json of each run folder.
+One command per chart:
 
-  fig1.png   log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run (like the paper's Fig. 1)
-  fig2.png   azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25; the paper's Fig. 2)
-  fig2.json  {"runs": [{"scene", "solver", "h", "particles", "r", "sigma", "ring_amplitude", ...}]}
-  growth.png ring amplitudes against time, with the local WKB growth rates for c^2 = T and gamma T
-  growth.json / growth.md  measured growth rates (fit window fixed below) against the WKB estimates
-  sor_cost.png  cylindrical runs: SOR sweeps and the residual left after them per step, against clumps
-
-Usage: /usr/bin/python3 scripts/plot_sph.py OUT_DIR RUN_DIR [RUN_DIR ...]
+  plot_sph.py fig1 OUT RUN...    OUT/fig1.png: log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run
+                                 (like the paper's Fig. 1)
+  plot_sph.py fig2 OUT RUN...    OUT/fig2.png: azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25;
+                                 the paper's Fig. 2), the mean over the noise seeds of each configuration
+                                 (scene, grid, particles) with its +-1 standard deviation band;
+                                 OUT/fig2.json = {"runs": [{"scene", "solver", "h", "particles", "seed", "r",
+                                 "sigma", "ring_amplitude", scene_sha256, git_commit}], "configurations":
+                                 [mean and standard deviation of the ring amplitudes]}; OUT/fig2.md the table
+  plot_sph.py growth OUT RUN...  OUT/growth.{png,json,md}: ring amplitudes against time and their rates
+                                 (fit window fixed below) against the local WKB estimates; OUT/sor_cost.png:
+                                 cylindrical runs' SOR sweeps and residual per step against clumps
 """
 import hashlib, json, math, os, sys
 
@@ -72,25 +76,36 @@ def sigma_map(path, extent=2.3, n=400):
         return np.log10(sig.T)
 
 
-def wkb_rates(series):
-    """Local WKB growth rate at each ring centre from the t = 0 profile: with F(k) = 1 (the unsoftened
-    thin disk) s^2 = max_k (2 pi G sigma k - c^2 k^2) - kappa^2 = (pi G sigma)^2 / c^2 - kappa^2 at
-    k = pi G sigma / c^2, lambda = 2 c^2 / (G sigma); kappa^2 = (1/r^3) d(r^4 Omega^2)/dr from v_phi(r)."""
-    rec = series["records"][0]
+def scene_value(series, key):
+    """A scene value of the run (its merged scene TOML), key as "section.leaf"."""
+    import tomllib
+    section, leaf = key.split(".")
+    return tomllib.loads(series["scene_toml"])[section][leaf]
+
+
+def local_state(series, c, rec=None):
+    """sigma, kappa^2 and T at radius c from a record (default t = 0): kappa^2 = (1/r^3) d(j^2)/dr,
+    j = r v_phi, from a straight-line fit of j^2 within +-0.15 of c (bins without particles left out);
+    sigma the unperturbed Maclaurin profile, T the record's."""
+    rec = rec or series["records"][0]
     r = np.array(series["axes"]["r"])
     sig = np.array(series["axes"]["sigma_unperturbed"])
     vphi = np.array(rec["vphi_r"])
     T = np.array(rec["temperature_r"])
-    gamma = float([l for l in series["scene_toml"].splitlines() if l.strip().startswith("gamma")][0].split("=")[1])
-    ok = vphi > 0  # bins holding particles
+    sel = (vphi > 0) & (abs(r - c) < 0.15)
+    slope = np.polyfit(r[sel], (r[sel] * vphi[sel]) ** 2, 1)[0]
+    k = int(np.argmin(abs(r - c)))
+    return {"r": c, "sigma": float(sig[k]), "kappa2": float(slope / c ** 3), "T": float(np.mean(T[sel]))}
+
+
+def wkb_rates(series):
+    """Local WKB growth rate at each ring centre from the t = 0 profile: with F(k) = 1 (the unsoftened
+    thin disk) s^2 = max_k (2 pi G sigma k - c^2 k^2) - kappa^2 = (pi G sigma)^2 / c^2 - kappa^2 at
+    k = pi G sigma / c^2, lambda = 2 c^2 / (G sigma)."""
+    gamma = scene_value(series, "disk.gamma")
     out = []
     for c in series["axes"]["ring_centres"]:
-        k = int(np.argmin(abs(r - c)))
-        # kappa^2 = (1/r^3) d(j^2)/dr, j = r v_phi, from a straight-line fit of j^2 within +-0.15 of the
-        # centre (bins without particles left out); sigma, T from the unperturbed disk at t = 0.
-        sel = ok & (abs(r - c) < 0.15)
-        slope = np.polyfit(r[sel], (r[sel] * vphi[sel]) ** 2, 1)[0]
-        row = {"r": c, "sigma": float(sig[k]), "kappa2": float(slope / c ** 3), "T": float(np.mean(T[sel]))}
+        row = local_state(series, c)
         for name, c2 in (("c2=T", row["T"]), ("c2=gamma*T", gamma * row["T"])):
             s2 = (math.pi * row["sigma"]) ** 2 / c2 - row["kappa2"]
             row[name] = {"growth_rate": math.sqrt(s2) if s2 > 0 else 0.0,
@@ -115,12 +130,11 @@ def fit_growth(series):
     return rates
 
 
-def main():
-    out, runs = sys.argv[1], sys.argv[2:]
-    os.makedirs(out, exist_ok=True)
-    loaded = [(d,) + load_run(d) for d in runs]
+def seed_of(series):
+    return scene_value(series, "particles.seed")
 
-    # Fig. 1
+
+def fig1(out, loaded):
     im = None
     fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
     for row, (d, s, snaps) in enumerate(loaded):
@@ -141,44 +155,91 @@ def main():
     fig.savefig(os.path.join(out, "fig1.png"), dpi=110)
     plt.close(fig)
 
-    # Fig. 2
-    fig2 = {"runs": []}
-    plt.figure(figsize=(6, 4))
+
+def fig2(out, loaded):
+    runs, groups = [], {}
     for d, s, snaps in loaded:
         rec = record_at(s, FIG2_TIME)
         if rec is None:
             continue
-        r = s["axes"]["r"]
-        plt.plot(r, rec["sigma_r"], label=label(s, rec["particles"]))
-        fig2["runs"].append({"scene": s["scene"], "solver": s["solver"], "h": grid_step(s),
-                             "particles": s["records"][0]["particles"], "time": rec["time"], "r": r,
-                             "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
-                             "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
-                             "git_commit": s["provenance"]["git_commit"]})
-    if fig2["runs"]:
+        run = {"scene": s["scene"], "solver": s["solver"], "h": grid_step(s),
+               "particles": s["records"][0]["particles"], "seed": seed_of(s), "time": rec["time"],
+               "r": s["axes"]["r"], "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
+               "ring_centres": s["axes"]["ring_centres"], "clumps": rec["clumps"],
+               "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+               "git_commit": s["provenance"]["git_commit"]}
+        runs.append(run)
+        groups.setdefault((run["scene"], run["solver"], run["h"], run["particles"]), []).append(run)
+    configs = []
+    plt.figure(figsize=(6.5, 4.3))
+    for (scene, solver, h, n), members in sorted(groups.items(), key=lambda g: (g[0][1], g[0][2], g[0][3])):
+        sig = np.array([m["sigma"] for m in members])
+        amp = np.array([m["ring_amplitude"] for m in members])
+        mean, std = sig.mean(axis=0), sig.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(sig.shape[1])
+        r = members[0]["r"]
+        line, = plt.plot(r, mean, label=f"{solver} h={h}, N={n} ({len(members)} seed{'s' if len(members) > 1 else ''})")
+        plt.fill_between(r, mean - std, mean + std, color=line.get_color(), alpha=0.25, lw=0)
+        configs.append({"scene": scene, "solver": solver, "h": h, "particles": n, "seeds": [m["seed"] for m in members],
+                        "ring_centres": members[0]["ring_centres"],
+                        "ring_amplitude_mean": amp.mean(axis=0).tolist(),
+                        "ring_amplitude_std": (amp.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(amp.shape[1])).tolist(),
+                        "clumps_mean": float(np.mean([m["clumps"] for m in members]))})
+    if runs:
         plt.plot(loaded[0][1]["axes"]["r"], loaded[0][1]["axes"]["sigma_unperturbed"], "k:", label="t = 0 (Maclaurin)")
     plt.xlim(0, 2); plt.ylim(0, 0.25); plt.xlabel("r"); plt.ylabel("sigma"); plt.legend(fontsize=7)
-    plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME}")
+    plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME} (band: +-1 std over seeds)", fontsize=9)
     plt.tight_layout(); plt.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close()
-    json.dump(fig2, open(os.path.join(out, "fig2.json"), "w"), indent=1)
+    json.dump({"time": FIG2_TIME, "runs": runs, "configurations": configs}, open(os.path.join(out, "fig2.json"), "w"),
+              indent=1)
+    lines = ["| configuration | seeds | " + " | ".join(f"ring r = {c}" for c in configs[0]["ring_centres"]) + " |",
+             "|---|---|" + "---|" * len(configs[0]["ring_centres"])] if configs else []
+    for c in configs:
+        cells = " | ".join(f"{m:.4f} +- {e:.4f}" for m, e in zip(c["ring_amplitude_mean"], c["ring_amplitude_std"]))
+        lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} | {len(c['seeds'])} | {cells} |")
+    # Differences from the cylindrical configuration with the most particles, with the standard error
+    # sqrt(s_a^2 / n_a + s_b^2 / n_b) of the difference of two means.
+    cyl = sorted([c for c in configs if c["solver"] == "cylindrical"], key=lambda c: -c["particles"])
+    if cyl:
+        a = cyl[0]
+        lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']} minus each "
+                      "configuration (+- the standard error of the difference):", "",
+                  "| configuration | " + " | ".join(f"ring r = {c}" for c in a["ring_centres"]) + " |",
+                  "|---|" + "---|" * len(a["ring_centres"])]
+        for c in configs:
+            if c is a:
+                continue
+            cells = []
+            for k in range(len(a["ring_centres"])):
+                d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
+                e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
+                cells.append(f"{d:+.4f} +- {e:.4f}")
+            lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} | " + " | ".join(cells) + " |")
+    open(os.path.join(out, "fig2.md"), "w").write(
+        f"Ring amplitude (peak sigma within width / 2 of the centre minus the Maclaurin sigma there) at t = {FIG2_TIME}, "
+        "mean +- standard deviation over the noise seeds.\n\n" + "\n".join(lines) + "\n")
+    print("\n".join(lines))
 
+
+def growth(out, loaded):
     # The paper's cost argument: SOR work of the cylindrical solver against the number of clumps.
     cyl = [(d, s) for d, s, _ in loaded if s["solver"] == "cylindrical"]
     if cyl:
         fig, ax = plt.subplots(figsize=(6, 4))
+        ax2 = ax.twinx()
         for d, s in cyl:
             recs = [r for r in s["records"] if r["step"] > 0]
             t = [r["time"] for r in recs]
-            ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs], label="residual after the step's sweeps")
-            ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label="sweeps in the last step")
-            ax2 = ax.twinx()
-            ax2.plot(t, [r["clumps"] for r in recs], "k--", label="clumps")
-            ax2.set_ylabel("clumps (sigma > clump_sigma)")
+            mode = scene_value(s, "gravity.mode")
+            ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs],
+                        label=f"{mode}: residual after the step's sweeps")
+            ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label=f"{mode}: sweeps in the last step")
+            ax2.plot(t, [r["clumps"] for r in recs], "--", label=f"{mode}: clumps")
+        ax2.set_ylabel("clumps (sigma > clump_sigma), dashed")
         ax.set_xlabel("t"); ax.legend(fontsize=7, loc="upper left")
         fig.tight_layout(); fig.savefig(os.path.join(out, "sor_cost.png"), dpi=110); plt.close(fig)
 
     # Ring growth against local WKB estimates.
-    growth = {"fit_window": FIT_WINDOW, "runs": []}
+    result = {"fit_window": FIT_WINDOW, "runs": []}
     plt.figure(figsize=(6, 4))
     lines = ["| run | ring r | measured rate | WKB c^2=T | WKB c^2=gamma T | Q (gamma T) | lambda (gamma T) |",
              "|---|---|---|---|---|---|---|"]
@@ -186,19 +247,30 @@ def main():
         t = [r["time"] for r in s["records"]]
         a = np.array([r["ring_amplitude"] for r in s["records"]])
         rates, wkb = fit_growth(s), wkb_rates(s)
-        growth["runs"].append({"scene": s["scene"], "measured": rates, "wkb": wkb})
+        name = f"{s['scene']} N={s['records'][0]['particles']} seed {seed_of(s)}"
+        result["runs"].append({"scene": s["scene"], "particles": s["records"][0]["particles"], "seed": seed_of(s),
+                               "measured": rates, "wkb": wkb})
         for k, row in enumerate(wkb):
-            plt.semilogy(t, np.maximum(a[:, k], 1e-5), label=f"{s['scene']} r={row['r']}")
+            plt.semilogy(t, np.maximum(a[:, k], 1e-5), label=f"{name} r={row['r']}")
             m = "-" if rates[k] is None else f"{rates[k]:.2f}"
-            lines.append(f"| {s['scene']} | {row['r']} | {m} | {row['c2=T']['growth_rate']:.2f} | "
+            lines.append(f"| {name} | {row['r']} | {m} | {row['c2=T']['growth_rate']:.2f} | "
                          f"{row['c2=gamma*T']['growth_rate']:.2f} | {row['c2=gamma*T']['Q']:.2f} | "
                          f"{row['c2=gamma*T']['wavelength']:.2f} |")
     plt.axvspan(*FIT_WINDOW, color="0.9")
-    plt.xlabel("t"); plt.ylabel("ring amplitude (sigma peak - Maclaurin)"); plt.legend(fontsize=6)
+    plt.xlabel("t"); plt.ylabel("ring amplitude (sigma peak - Maclaurin)"); plt.legend(fontsize=5)
     plt.tight_layout(); plt.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close()
-    json.dump(growth, open(os.path.join(out, "growth.json"), "w"), indent=1)
+    json.dump(result, open(os.path.join(out, "growth.json"), "w"), indent=1)
     open(os.path.join(out, "growth.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
+
+
+def main():
+    charts = {"fig1": fig1, "fig2": fig2, "growth": growth}
+    if len(sys.argv) < 4 or sys.argv[1] not in charts:
+        sys.exit("usage: plot_sph.py {fig1|fig2|growth} OUT_DIR RUN_DIR [RUN_DIR ...]")
+    out = sys.argv[2]
+    os.makedirs(out, exist_ok=True)
+    charts[sys.argv[1]](out, [(d,) + load_run(d) for d in sys.argv[3:]])
 
 
 if __name__ == "__main__":

@@ -43,25 +43,49 @@ def exact_phi(k, L):
     return -2 * math.pi * (S * j0(q * R0)).sum() * dq
 
 
-def grid_phi(exe, solver, k, L, tmp):
+def grid_phi(exe, solver, k, L, tmp, cell=None, deposit="centre"):
     """The solver takes no negative density: solve 1 + sigma1 and 1 alone, and subtract (linear)."""
-    return grid_phi_of(exe, solver, k, L, tmp, 1.0) - grid_phi_of(exe, solver, k, L, tmp, 0.0)  # b + sigma1, b
+    return (grid_phi_of(exe, solver, k, L, tmp, 1.0, cell, deposit)
+            - grid_phi_of(exe, solver, k, L, tmp, 0.0, cell, deposit))  # b + sigma1, b
 
 
-def grid_phi_of(exe, solver, k, L, tmp, wave):
+def tent_average(f, centres_r, h, sub=8):
+    """The cloud-in-cell deposit of a continuum: each cell takes the field weighted by the tent
+    (1 - |dx| / h)(1 - |dy| / h) over [-h, h]^2 around its centre (what SPH particles dense enough
+    deposit); midpoint rule with `sub` points per cell step. `centres_r(dx, dy)` gives the radii."""
+    u = (np.arange(2 * sub) + 0.5) / sub - 1  # in units of h
+    w = 1 - abs(u)
+    total = 0.0
+    for ux, wx in zip(u, w):
+        for uy, wy in zip(u, w):
+            total = total + wx * wy * f(centres_r(ux * h, uy * h))
+    return total / (w.sum() ** 2)
+
+
+def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre"):
     inp, out, pts = (os.path.join(tmp, n) for n in ("in.h5", "out.h5", "pts.h5"))
+    field = lambda rr: np.where(rr < 3.5, 1.0, 0.0) + wave * ring(rr, k, L)
     with h5py.File(inp, "w") as f:
         if solver == "cartesian":
-            n, h = 500, 0.016
+            h = cell or 0.016
+            n = int(round(8 / h))
             c = -4 + (np.arange(n) + 0.5) * h
             X, Y = np.meshgrid(c, c)
-            rr = np.hypot(X, Y)
-            f["sigma"] = np.where(rr < 3.5, 1.0, 0.0) + wave * ring(rr, k, L)
+            if deposit == "cic":
+                f["sigma"] = tent_average(field, lambda dx, dy: np.hypot(X + dx, Y + dy), h)
+            else:
+                f["sigma"] = field(np.hypot(X, Y))
             f.attrs.update({"grid": "cartesian", "x0": -4.0, "y0": -4.0, "hx": h, "hy": h})
         else:
-            nr, nphi, hr = 200, 256, 0.02
+            hr = cell or 0.02
+            nr, nphi = int(round(4 / hr)), 256
             rc = (np.arange(nr) + 0.5) * hr
-            f["sigma"] = np.tile(np.where(rc < 3.5, 1.0, 0.0) + wave * ring(rc, k, L), (nphi, 1))
+            if deposit == "cic":  # radial tent only: the wave is axisymmetric
+                u = (np.arange(16) + 0.5) / 8 - 1
+                col = sum((1 - abs(x)) * field(abs(rc + x * hr)) for x in u) / sum(1 - abs(u))
+            else:
+                col = field(rc)
+            f["sigma"] = np.tile(col, (nphi, 1))
             f.attrs.update({"grid": "cylindrical", "hr": hr})
     th = 2 * math.pi * (np.arange(256) + 0.37) / 256
     with h5py.File(pts, "w") as f:
@@ -73,6 +97,13 @@ def grid_phi_of(exe, solver, k, L, tmp, wave):
         sys.exit(f"sph_response: {' '.join(args)}: {done.stderr.strip()}")
     with h5py.File(out) as f:
         return float(np.mean(f["phi_at"][:]))
+
+
+def response(exe, solver, cell, wavelength, deposit="cic"):
+    """F(k) of `solver` with grid step `cell` for a ring wave of this wavelength at r = R0."""
+    k, L = 2 * math.pi / wavelength, min(max(2 * wavelength, 0.15), 0.5)
+    with tempfile.TemporaryDirectory() as tmp:
+        return grid_phi(exe, solver, k, L, tmp, cell, deposit) / exact_phi(k, L)
 
 
 def wkb(sigma, kappa2, c2, F=None):

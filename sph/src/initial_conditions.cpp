@@ -43,6 +43,50 @@ double DiskModel::temperature_at(double r) const {
   return temperature * unperturbed(r) / unperturbed(temperature_radius);
 }
 
+Wave Wave::from(const Scene& s) {
+  return {s.wave_amplitude, s.wave_length, s.wave_centre, s.wave_extent};
+}
+
+double Wave::displacement(double r) const {
+  const double L = extent * wavelength, k = 2 * std::numbers::pi / wavelength;
+  if (std::abs(r - centre) >= L) return 0.0;
+  const double w = std::cos(std::numbers::pi * (r - centre) / (2 * L));
+  return -(amplitude / k) * std::sin(k * (r - centre)) * w * w;
+}
+
+void impose_wave(Particles& p, const Wave& wave) {
+  // The unperturbed v_phi(r): particles sit on rings, so one (r, v_phi) per ring, interpolated linearly.
+  std::vector<std::pair<double, double>> table;
+  table.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) table.emplace_back(std::hypot(p.x[i], p.y[i]), std::hypot(p.vx[i], p.vy[i]));
+  std::sort(table.begin(), table.end());
+  std::vector<double> rs, vs;
+  for (std::size_t a = 0; a < table.size();) {  // the ring's mean v_phi
+    std::size_t b = a;
+    double sum = 0;
+    while (b < table.size() && table[b].first - table[a].first < 1e-12 * table[a].first) sum += table[b++].second;
+    rs.push_back(table[a].first);
+    vs.push_back(sum / static_cast<double>(b - a));
+    a = b;
+  }
+  auto vphi = [&](double r) {
+    const auto it = std::lower_bound(rs.begin(), rs.end(), r);
+    if (it == rs.begin()) return vs.front();
+    if (it == rs.end()) return vs.back();
+    const std::size_t k = static_cast<std::size_t>(it - rs.begin());
+    const double f = (r - rs[k - 1]) / (rs[k] - rs[k - 1]);
+    return (1 - f) * vs[k - 1] + f * vs[k];
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]), r_new = r + wave.displacement(r);
+    const double c = p.x[i] / r, s = p.y[i] / r, v = vphi(r_new);
+    p.x[i] = r_new * c;
+    p.y[i] = r_new * s;
+    p.vx[i] = -v * s;
+    p.vy[i] = v * c;
+  }
+}
+
 Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,
                      PlacementReport& report) {
   if (count == 0) throw InputError("particles.count must be positive");

@@ -157,6 +157,12 @@ Scene extract(const toml::table& t) {
   s.ring_amplitude = r.num("rings.amplitude");
   s.ring_width = r.num("rings.width");
   s.ring_centres = r.list("rings.centres");
+  s.wave_amplitude = r.num("wave.amplitude");
+  s.wave_length = r.num("wave.wavelength");
+  s.wave_centre = r.num("wave.centre");
+  s.wave_extent = r.num("wave.extent");
+  s.wave_fit_start = r.num("wave.fit_start");
+  s.wave_fit_end = r.num("wave.fit_end");
   s.particles = r.integer("particles.count");
   s.seed = r.integer("particles.seed");
   s.eta = r.num("sph.eta");
@@ -204,6 +210,14 @@ Scene extract(const toml::table& t) {
   for (double c : s.ring_centres)
     require(c - s.ring_width / 2 > 0 && c + s.ring_width / 2 < s.disk_radius,
             fmt::format("scene: ring centre {} (width {}) must lie inside the disk", c, s.ring_width));
+  require(std::isfinite(s.wave_amplitude) && s.wave_amplitude >= 0 && s.wave_amplitude < 0.5,
+          fmt::format("scene: wave.amplitude = {} must be 0 .. 0.5 (a linear perturbation)", s.wave_amplitude));
+  check_positive("wave.wavelength", s.wave_length);
+  check_positive("wave.extent", s.wave_extent);
+  require(s.wave_centre > 0 && s.wave_centre < s.disk_radius,
+          fmt::format("scene: wave.centre = {} must lie inside the disk", s.wave_centre));
+  check_non_negative("wave.fit_start", s.wave_fit_start);
+  require(s.wave_fit_end > s.wave_fit_start, "scene: wave.fit_end must be later than wave.fit_start");
   require(s.particles > 0 && s.particles <= 100'000'000,
           fmt::format("scene: particles.count = {} must be 1 .. 1e8", s.particles));
   check_positive("sph.eta", s.eta);

@@ -160,6 +160,8 @@ void Simulation::initialise() {
     p.vx[i] = -v * p.y[i] / r;
     p.vy[i] = v * p.x[i] / r;
   }
+  const Wave wave = Wave::from(scene_);
+  if (wave.amplitude > 0) impose_wave(p, wave);
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   state_ = RunState{};

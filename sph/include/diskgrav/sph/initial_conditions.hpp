@@ -30,6 +30,27 @@ struct PlacementReport {
   double mass_not_placed = 0;    // the disk's mass inside the inner (accretion) radius
 };
 
+// One axisymmetric wave of the surface density, delta sigma / sigma = amplitude cos(k (r - centre)) w(r),
+// w(r) = cos^2(pi (r - centre) / (2 L)) for |r - centre| < L = extent * wavelength (issue 4, ring growth
+// against linear theory).
+struct Wave {
+  double amplitude = 0, wavelength = 0.5, centre = 1.2, extent = 1;
+  static Wave from(const Scene& s);
+  // The radial displacement xi(r) = -(amplitude / k) sin(k (r - centre)) w(r): moving each particle by
+  // it gives -d xi / dr = amplitude cos(k (r - centre)) w(r) to leading order in 1 / (k r), and moves no
+  // mass across the window's edges (xi = 0 there), so the disk's mass profile is kept outside it.
+  double displacement(double r) const;
+};
+
+// Imposes the wave on a disk in rotational equilibrium: each particle moves radially by xi(r) keeping
+// its entropy (an adiabatic compression, p* perturbed by gamma* delta sigma / sigma), and takes the
+// unperturbed equilibrium v_phi of its new radius (interpolated between the particle rings) with no
+// radial velocity. The perturbation is then not in equilibrium and evolves as the linear mode of
+// omega^2 = kappa^2 - 2 pi G sigma |k| F(k) + c^2 k^2 started from delta sigma with zero velocity:
+// delta sigma(t) = delta sigma(0) [(1 + kappa^2 / s^2) cosh(s t) - kappa^2 / s^2], s^2 = -omega^2.
+// (A wave whose v_phi balanced its own pressure and gravity would be a steady state.)
+void impose_wave(Particles& p, const Wave& wave);
+
 // Positions, equal masses, ids and a first guess of h (eta sqrt(m / sigma(r))) for about `count`
 // particles between r_inner and the disk radius; other fields zero.
 Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,
