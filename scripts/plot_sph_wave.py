@@ -39,8 +39,12 @@ def grid_step(series):
     return scene_value(series, "gravity.cell" if series["solver"] == "cartesian" else "gravity.hr")
 
 
+def kernel(series):
+    return scene_value(series, "gravity.kernel") if series["solver"] == "cartesian" else "-"
+
+
 def key(series):
-    return (series["solver"], grid_step(series), series["records"][0]["particles"],
+    return (series["solver"], grid_step(series), kernel(series), series["records"][0]["particles"],
             scene_value(series, "particles.seed"))
 
 
@@ -105,7 +109,7 @@ def main():
         gamma = scene_value(s, "disk.gamma")
         k = 2 * math.pi / lam
         h = grid_step(s)
-        F = response(exe, s["solver"], h, lam)
+        F = response(exe, s["solver"], h, lam, kernel=kernel(s))
         wkb = {}
         for name, c2 in (("gamma*T", gamma * st["T"]), ("T", st["T"])):
             wkb[name] = {"F=1": 2 * math.pi * st["sigma"] * k - st["kappa2"] - c2 * k * k,
@@ -115,7 +119,7 @@ def main():
         rel = None
         if pred > 0 and s2 > 0:
             rel = math.sqrt(s2) / math.sqrt(pred) - 1
-        row = {"solver": s["solver"], "h": h, "particles": s["records"][0]["particles"], "wavelength": lam,
+        row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "particles": s["records"][0]["particles"], "wavelength": lam,
                "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
                "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
                "s2_measured": s2, "s2_wkb": wkb, "growth_rate_measured": signed_root(s2),
@@ -130,14 +134,14 @@ def main():
               f"s2 measured {s2:+.3f}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
     rows.sort(key=lambda r: (r["solver"], -r["cells_per_wavelength"], r["wavelength"]))
 
-    lines = ["| grid | h | lambda | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
-             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| grid | kernel | h | lambda | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
+             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         check = "-" if r["within_tolerance"] is None else ("yes" if r["within_tolerance"] else "**no**")
         if not r["resolved"]:
             check = "(under 8 cells)"
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.0f} %"
-        lines.append(f"| {r['solver']} | {r['h']:g} | {r['wavelength']:g} | {r['cells_per_wavelength']:.1f} | "
+        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['wavelength']:g} | {r['cells_per_wavelength']:.1f} | "
                      f"{r['F']:.3f} | {signed_root(r['s2_wkb']['gamma*T']['F=1']):+.3f} | "
                      f"{r['growth_rate_wkb']:+.3f} | {r['growth_rate_measured']:+.3f} | {err} | {check} |")
     note = ("s = sqrt(s^2) signed: negative values are -omega, the oscillation frequency of a stable wave. "
@@ -172,18 +176,16 @@ def main():
         ax[1].set_xlabel("wavelength"); ax[1].set_ylabel("s^2 = -omega^2"); ax[1].legend(fontsize=7)
         ax[1].set_title(f"r0 = {st['r0']}, N = {st['particles']}", fontsize=9)
     # Resolution: growth rate against cells per wavelength, each grid.
-    for solver, mark in (("cartesian", "o"), ("cylindrical", "^")):
-        sel = [r for r in rows if r["solver"] == solver]
-        lams = sorted({r["wavelength"] for r in sel})
-        for lam in lams:
+    for (solver, kern), mark in zip(sorted({(r["solver"], r["kernel"]) for r in rows}), "o^sv"):
+        sel = [r for r in rows if (r["solver"], r["kernel"]) == (solver, kern)]
+        name = solver if kern == "-" else f"{solver} {kern}"
+        for lam in sorted({r["wavelength"] for r in sel}):
             pts = sorted([r for r in sel if r["wavelength"] == lam], key=lambda r: r["cells_per_wavelength"])
-            if len(pts) < 2:
-                continue
             c = [r["cells_per_wavelength"] for r in pts]
-            line, = ax[2].semilogx(c, [r["growth_rate_measured"] for r in pts], mark + "-", label=f"{solver} lambda={lam:g}: SPH")
+            line, = ax[2].semilogx(c, [r["growth_rate_measured"] for r in pts], mark + "-", label=f"{name} lambda={lam:g}: SPH")
             ax[2].semilogx(c, [r["growth_rate_wkb"] for r in pts], mark + "--", mfc="none", color=line.get_color(),
-                           label=f"{solver} lambda={lam:g}: WKB with F(k)")
-            ax[2].axhline(signed_root(pts[0]["s2_wkb"]["gamma*T"]["F=1"]), color=line.get_color(), lw=0.6, ls=":")
+                           label=f"{name} lambda={lam:g}: WKB with F(k)")
+    ax[2].axhline(signed_root(rows[0]["s2_wkb"]["gamma*T"]["F=1"]) if rows else 0, color="k", lw=0.6, ls=":")
     ax[2].axvline(RESOLVED_CELLS, color="0.6", ls=":")
     ax[2].set_xlabel("cells per wavelength"); ax[2].set_ylabel("s (negative: -omega)"); ax[2].legend(fontsize=6)
     fig.tight_layout(); fig.savefig(os.path.join(out, "wave.png"), dpi=110)

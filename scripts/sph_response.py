@@ -43,10 +43,10 @@ def exact_phi(k, L):
     return -2 * math.pi * (S * j0(q * R0)).sum() * dq
 
 
-def grid_phi(exe, solver, k, L, tmp, cell=None, deposit="centre"):
+def grid_phi(exe, solver, k, L, tmp, cell=None, deposit="centre", kernel="paper"):
     """The solver takes no negative density: solve 1 + sigma1 and 1 alone, and subtract (linear)."""
-    return (grid_phi_of(exe, solver, k, L, tmp, 1.0, cell, deposit)
-            - grid_phi_of(exe, solver, k, L, tmp, 0.0, cell, deposit))  # b + sigma1, b
+    return (grid_phi_of(exe, solver, k, L, tmp, 1.0, cell, deposit, kernel)
+            - grid_phi_of(exe, solver, k, L, tmp, 0.0, cell, deposit, kernel))  # b + sigma1, b
 
 
 def tent_average(f, centres_r, h, sub=8):
@@ -62,7 +62,7 @@ def tent_average(f, centres_r, h, sub=8):
     return total / (w.sum() ** 2)
 
 
-def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre"):
+def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre", kernel="paper"):
     inp, out, pts = (os.path.join(tmp, n) for n in ("in.h5", "out.h5", "pts.h5"))
     field = lambda rr: np.where(rr < 3.5, 1.0, 0.0) + wave * ring(rr, k, L)
     with h5py.File(inp, "w") as f:
@@ -91,7 +91,7 @@ def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre"):
     with h5py.File(pts, "w") as f:
         f["points"] = np.stack([R0 * np.cos(th), R0 * np.sin(th)], axis=1)
     args = [exe, "potential", "--input", inp, "--output", out, "--sample", pts, "--planner", "estimate"]
-    args += ["--kernel", "paper"] if solver == "cartesian" else ["--method", "direct"]
+    args += ["--kernel", kernel] if solver == "cartesian" else ["--method", "direct"]
     done = subprocess.run(args, capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"sph_response: {' '.join(args)}: {done.stderr.strip()}")
@@ -99,11 +99,12 @@ def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre"):
         return float(np.mean(f["phi_at"][:]))
 
 
-def response(exe, solver, cell, wavelength, deposit="cic"):
-    """F(k) of `solver` with grid step `cell` for a ring wave of this wavelength at r = R0."""
+def response(exe, solver, cell, wavelength, deposit="cic", kernel="paper"):
+    """F(k) of `solver` with grid step `cell` (and Green's kernel, Cartesian) for a ring wave of this
+    wavelength at r = R0."""
     k, L = 2 * math.pi / wavelength, min(max(2 * wavelength, 0.15), 0.5)
     with tempfile.TemporaryDirectory() as tmp:
-        return grid_phi(exe, solver, k, L, tmp, cell, deposit) / exact_phi(k, L)
+        return grid_phi(exe, solver, k, L, tmp, cell, deposit, kernel) / exact_phi(k, L)
 
 
 def wkb(sigma, kappa2, c2, F=None):

@@ -34,6 +34,10 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>
                    ${PROJECT_SOURCE_DIR}/scenes)
   set_tests_properties(sph_cli_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+  add_test(NAME sph_wave_growth
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/wave_growth.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/scripts)
+  set_tests_properties(sph_wave_growth PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
 endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(sph_tests PRIVATE DISKGRAV_SCENES="${PROJECT_SOURCE_DIR}/scenes")
