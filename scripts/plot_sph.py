@@ -40,17 +40,10 @@ def load_run(d):
 
 
 def grid_step(series):
-    opts = series["solver_options"]
-    toml = series["scene_toml"]
-    if series["solver"] == "cartesian":
-        for line in toml.splitlines():
-            if line.strip().startswith("cell"):
-                return float(line.split("=")[1])
-    if series["solver"] == "cylindrical":
-        for line in toml.splitlines():
-            if line.strip().startswith("hr"):
-                return float(line.split("=")[1])
-    return None
+    """The run's grid step: the Cartesian cell or the cylinder's hr (None without gravity)."""
+    if series["solver"] not in ("cartesian", "cylindrical"):
+        return None
+    return scene_value(series, "gravity.cell" if series["solver"] == "cartesian" else "gravity.hr")
 
 
 def label(series, particles):

@@ -28,15 +28,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import local_state, scene_value  # noqa: E402
+from plot_sph import grid_step, local_state, scene_value  # noqa: E402
 from sph_response import response  # noqa: E402
 
 RESOLVED_CELLS = 8   # the issue's "resolved": at least 8 cells per wavelength
 TOLERANCE = 0.20     # relative agreement of the growth rate required there
-
-
-def grid_step(series):
-    return scene_value(series, "gravity.cell" if series["solver"] == "cartesian" else "gravity.hr")
 
 
 def kernel(series):
@@ -132,16 +128,16 @@ def main():
         curves.append((row, t, a, coef))
         print(f"{s['solver']:11s} h={h:<7g} lambda={lam:<5g} cells={cells:5.1f} F={F:.3f} "
               f"s2 measured {s2:+.3f}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
-    rows.sort(key=lambda r: (r["solver"], -r["cells_per_wavelength"], r["wavelength"]))
+    rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"]))
 
-    lines = ["| grid | kernel | h | lambda | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
-             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| grid | kernel | h | particles | lambda | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
+             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         check = "-" if r["within_tolerance"] is None else ("yes" if r["within_tolerance"] else "**no**")
         if not r["resolved"]:
             check = "(under 8 cells)"
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.0f} %"
-        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['wavelength']:g} | {r['cells_per_wavelength']:.1f} | "
+        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | {r['cells_per_wavelength']:.1f} | "
                      f"{r['F']:.3f} | {signed_root(r['s2_wkb']['gamma*T']['F=1']):+.3f} | "
                      f"{r['growth_rate_wkb']:+.3f} | {r['growth_rate_measured']:+.3f} | {err} | {check} |")
     note = ("s = sqrt(s^2) signed: negative values are -omega, the oscillation frequency of a stable wave. "
@@ -151,7 +147,11 @@ def main():
               open(os.path.join(out, "wave.json"), "w"), indent=1)
     print("\n".join(lines))
 
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    # The wavelength and grid series share one particle count (the most common); the particle series
+    # is the fine grid at lambda = 0.5 with other counts.
+    counts = [r["particles"] for r in rows]
+    n0 = max(set(counts), key=counts.count) if rows else 0
+    fig, ax = plt.subplots(1, 4, figsize=(19, 4.2))
     for row, t, a, coef in curves:
         s = math.sqrt(abs(row["s2_measured"]))
         model = coef[0] * (np.cosh(s * t) if row["s2_measured"] >= 0 else np.cos(s * t)) + coef[1]
@@ -161,7 +161,9 @@ def main():
     ax[0].set_yscale("symlog", linthresh=1); ax[0].set_xlabel("t"); ax[0].set_ylabel("A(t) / A(0)  (dotted: fit)")
     ax[0].axvspan(*rows[0]["fit_window"], color="0.92"); ax[0].legend(fontsize=6)
     # The dispersion relation on the finest Cartesian grid: WKB with F = 1 and with F(k), measured points.
-    fine = [r for r in rows if r["solver"] == "cartesian" and r["h"] == min(x["h"] for x in rows if x["solver"] == "cartesian")]
+    main = [r for r in rows if r["particles"] == n0]
+    fine = [r for r in main if r["solver"] == "cartesian" and r["kernel"] == "paper"
+            and r["h"] == min(x["h"] for x in main if x["solver"] == "cartesian")]
     if fine:
         st = fine[0]
         lam = np.linspace(0.2, 1.3, 200)
@@ -176,8 +178,8 @@ def main():
         ax[1].set_xlabel("wavelength"); ax[1].set_ylabel("s^2 = -omega^2"); ax[1].legend(fontsize=7)
         ax[1].set_title(f"r0 = {st['r0']}, N = {st['particles']}", fontsize=9)
     # Resolution: growth rate against cells per wavelength, each grid.
-    for (solver, kern), mark in zip(sorted({(r["solver"], r["kernel"]) for r in rows}), "o^sv"):
-        sel = [r for r in rows if (r["solver"], r["kernel"]) == (solver, kern)]
+    for (solver, kern), mark in zip(sorted({(r["solver"], r["kernel"]) for r in main}), "o^sv"):
+        sel = [r for r in main if (r["solver"], r["kernel"]) == (solver, kern)]
         name = solver if kern == "-" else f"{solver} {kern}"
         for lam in sorted({r["wavelength"] for r in sel}):
             pts = sorted([r for r in sel if r["wavelength"] == lam], key=lambda r: r["cells_per_wavelength"])
@@ -188,6 +190,16 @@ def main():
     ax[2].axhline(signed_root(rows[0]["s2_wkb"]["gamma*T"]["F=1"]) if rows else 0, color="k", lw=0.6, ls=":")
     ax[2].axvline(RESOLVED_CELLS, color="0.6", ls=":")
     ax[2].set_xlabel("cells per wavelength"); ax[2].set_ylabel("s (negative: -omega)"); ax[2].legend(fontsize=6)
+    ax[2].set_title(f"N = {n0}; dotted: WKB with F = 1", fontsize=9)
+    # Particle number: the fine grid's lambda = 0.5 wave at each count.
+    if fine:
+        pts = sorted([r for r in rows if r["solver"] == "cartesian" and r["kernel"] == "paper" and r["h"] == fine[0]["h"]
+                      and r["wavelength"] == 0.5], key=lambda r: r["particles"])
+        ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_measured"] for r in pts], "ro-", label="SPH, measured")
+        ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_wkb"] for r in pts], "bs--", mfc="none",
+                       label="WKB with F(k)")
+        ax[3].set_xlabel("particles"); ax[3].set_ylabel("s"); ax[3].legend(fontsize=7)
+        ax[3].set_title(f"lambda = 0.5, Cartesian h = {fine[0]['h']:g}", fontsize=9)
     fig.tight_layout(); fig.savefig(os.path.join(out, "wave.png"), dpi=110)
 
 
