@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Where the SPH-grid coupling fails (issue 4): analysis and charts of the runs of scripts/sph-failure
+(the paper's disk on Cartesian grids of cell 0.008 .. 0.085 with 5000 .. 80 000 particles).
+
+Per run and output time (t = 5, 7.5, 10), from diagnostics.json and the snapshots:
+  clumps      the diagnostics' `clumps` (particles with sigma > clump_sigma that are the densest within
+              their support); also the first record time with a clump
+  m4          the m = 4 azimuthal Fourier amplitude |sum m e^{-4 i phi}| / sum m (the grid's square
+              imprint), averaged over the diagnostics' radial bins inside r = R_FOURIER; m3_m5 the mean
+              of the m = 3 and m = 5 amplitudes in the same bins (the level without a 4-fold imprint:
+              particle noise and spirals), m8 the next harmonic of the square
+  pairing     fraction of the particles inside r = R_FOURIER whose nearest neighbour is closer than
+              PAIR_FACTOR x the local mean spacing sqrt(m / sigma) (SPH sigma of the snapshot);
+              nn_median the median of that ratio
+  drift       the diagnostics' total energy and angular momentum drift (removed amounts included)
+Per run: cells per Jeans length lambda_J / cell with lambda_J = T / (G sigma) (c^2 = T, G = 1) taken
+from the t = 0 profiles (bins that hold particles; T proportional to sigma: one number for the disk), the diagnostics' own
+jeans_cells min and fraction below 4 at t = 0, and h_SPH / h_grid = median support radius at t = 0 /
+cell.
+
+Writes OUT/failure.json, OUT/failure.md, OUT/clumps_vs_jeans.png, OUT/clumps_vs_hratio.png,
+OUT/maps_t10.png.
+
+Usage: /usr/bin/python3 scripts/plot_sph_failure.py OUT_DIR RUN_DIR [RUN_DIR ...]
+"""
+import hashlib, json, os, sys
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy.spatial import cKDTree
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_sph import grid_step, load_run, record_at, sigma_map  # noqa: E402
+
+TIMES = [5.0, 7.5, 10.0]
+R_FOURIER = 1.8     # radial bins (and particles) inside this radius enter m4 and pairing
+PAIR_FACTOR = 0.3   # "paired": nearest neighbour closer than this times sqrt(m / sigma)
+MAP_TIME = 10.0
+
+
+def pairing(path):
+    with h5py.File(path) as f:
+        x, y, m, sig = f["x"][:], f["y"][:], f["m"][:], f["sigma"][:]
+    d, _ = cKDTree(np.column_stack([x, y])).query(np.column_stack([x, y]), k=2)
+    ratio = d[:, 1] / np.sqrt(m / sig)
+    inside = np.hypot(x, y) < R_FOURIER
+    return float(np.mean(ratio[inside] < PAIR_FACTOR)), float(np.median(ratio[inside]))
+
+
+def fourier_means(series, rec):
+    bins = np.array(series["axes"]["fourier_r"])
+    a = np.array(rec["fourier"])[bins < R_FOURIER - 0.05 + 1e-9]   # bins wholly inside R_FOURIER
+    return float(a[:, 3].mean()), float(0.5 * (a[:, 2] + a[:, 4]).mean()), float(a[:, 7].mean())
+
+
+def jeans_length(series):
+    """lambda_J = T / (G sigma) at t = 0 from the diagnostics' profiles (median over r < R_FOURIER)."""
+    r0 = series["records"][0]
+    r = np.array(series["axes"]["r"])
+    t, s = np.array(r0["temperature_r"]), np.array(r0["sigma_r"])
+    ok = (r > 0.15) & (r < R_FOURIER) & (s > 0) & (t > 0)   # bins between the initial particle rings hold no T
+    return float(np.median(t[ok] / s[ok]))
+
+
+def analyse(d):
+    s, snaps = load_run(d)
+    r0 = s["records"][0]
+    cell = grid_step(s)
+    lam = jeans_length(s)
+    first = next((r["time"] for r in s["records"] if r["clumps"] > 0), None)
+    run = {"name": os.path.basename(os.path.normpath(d)), "scene": s["scene"], "solver": s["solver"],
+           "cell": cell, "particles": r0["particles"], "jeans_length": lam,
+           "cells_per_jeans": lam / cell,
+           "jeans_cells_t0": r0["jeans_cells"], "h_sph_median_t0": r0["smoothing_support"]["median"],
+           "h_ratio": r0["smoothing_support"]["median"] / cell, "first_clump_time": first,
+           "steps": s["records"][-1]["step"], "t_last": s["records"][-1]["time"],
+           "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+           "git_commit": s["provenance"]["git_commit"], "times": []}
+    for t in TIMES:
+        rec = record_at(s, t)
+        if rec is None:
+            continue
+        m4, m35, m8 = fourier_means(s, rec)
+        row = {"time": t, "clumps": rec["clumps"], "m4": m4, "m3_m5": m35, "m8": m8,
+               "energy_drift": rec["drift"]["energy"], "angmom_drift": rec["drift"]["angular_momentum"],
+               "accreted": rec["accreted"]["count"] if isinstance(rec["accreted"], dict) and "count" in rec["accreted"] else None,
+               "lost": rec["lost"]["count"] if isinstance(rec["lost"], dict) and "count" in rec["lost"] else None}
+        path = snaps.get(round(t, 6))
+        if path is not None:
+            row["pairing"], row["nn_median"] = pairing(path)
+        run["times"].append(row)
+    return run, snaps
+
+
+def at(run, t, key):
+    row = next((x for x in run["times"] if abs(x["time"] - t) < 1e-6), None)
+    return np.nan if row is None or row.get(key) is None else row[key]
+
+
+def chart(runs, xkey, group, xlabel, path, title):
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    keys = [("clumps", "clumps"), ("pairing", f"fraction paired (nn < {PAIR_FACTOR} sqrt(m/sigma))"),
+            ("m4", f"m = 4 amplitude, mean over r < {R_FOURIER}")]
+    groups = sorted({r[group] for r in runs})
+    styles = {5.0: ":", 7.5: "--", 10.0: "-"}
+    for gi, g in enumerate(groups):
+        sel = sorted([r for r in runs if r[group] == g], key=lambda r: r[xkey])
+        x = [r[xkey] for r in sel]
+        for ax, (key, lab) in zip(axes, keys):
+            for t in TIMES:
+                ax.plot(x, [at(r, t, key) for r in sel], styles[t], marker="o", color=f"C{gi}",
+                        label=f"{group} = {g}, t = {t}")
+            ax.set_ylabel(lab)
+    for r in runs:   # the m = 3, 5 level at t = 10 as the reference for the m = 4 panel
+        axes[2].plot(r[xkey], at(r, 10.0, "m3_m5"), "x", color="0.4")
+    axes[2].plot([], [], "x", color="0.4", label="mean of m = 3, 5 at t = 10")
+    for ax in axes:
+        ax.set_xlabel(xlabel)
+        ax.set_xscale("log")
+    axes[0].set_yscale("symlog", linthresh=1)
+    axes[2].legend(fontsize=6)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fmt(v, f):
+    return "-" if v is None or (isinstance(v, float) and np.isnan(v)) else format(v, f)
+
+
+def main():
+    out, dirs = sys.argv[1], sys.argv[2:]
+    os.makedirs(out, exist_ok=True)
+    pairs = [analyse(d) for d in dirs]
+    runs = [p[0] for p in pairs]
+    json.dump({"times": TIMES, "r_fourier": R_FOURIER, "pair_factor": PAIR_FACTOR, "runs": runs},
+              open(os.path.join(out, "failure.json"), "w"), indent=1)
+
+    lines = ["| run | cell | N | cells / lambda_J | jeans_cells min / frac < 4 (t = 0) | h_SPH (t = 0) | h_SPH / h_grid "
+             "| first clump | clumps t = 5 / 7.5 / 10 | paired t = 5 / 7.5 / 10 | m4 t = 5 / 7.5 / 10 (m3,5 at 10) "
+             "| dE/E, dL/L at 10 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in sorted(runs, key=lambda r: (r["particles"] != 20000, -r["cell"] if r["particles"] == 20000 else r["h_ratio"])):
+        j = r["jeans_cells_t0"]
+        lines.append(
+            f"| {r['name']} | {r['cell']} | {r['particles']} | {r['cells_per_jeans']:.1f} | "
+            f"{j['min']:.2f} / {j['fraction_below_4']:.3f} | {r['h_sph_median_t0']:.4f} | {r['h_ratio']:.2f} | "
+            f"{fmt(r['first_clump_time'], '.1f')} | "
+            + " / ".join(fmt(at(r, t, "clumps"), "d") if not np.isnan(at(r, t, "clumps")) else "-" for t in TIMES) + " | "
+            + " / ".join(fmt(at(r, t, "pairing"), ".3f") for t in TIMES) + " | "
+            + " / ".join(fmt(at(r, t, "m4"), ".3f") for t in TIMES) + f" ({fmt(at(r, 10.0, 'm3_m5'), '.3f')}) | "
+            f"{fmt(at(r, 10.0, 'energy_drift'), '.1e')}, {fmt(at(r, 10.0, 'angmom_drift'), '.1e')} |")
+    open(os.path.join(out, "failure.md"), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+    coarse = [r for r in runs if r["particles"] == 20000]
+    chart(coarse, "cells_per_jeans", "particles", "cells per Jeans length (lambda_J = T / G sigma = "
+          f"{coarse[0]['jeans_length']:.3f})" if coarse else "cells per Jeans length",
+          os.path.join(out, "clumps_vs_jeans.png"), "Cartesian grid, cell coarsened at fixed N")
+    fine = [r for r in runs if r["cell"] <= 0.016 + 1e-12]
+    chart(fine, "h_ratio", "cell", "h_SPH / h_grid (median support radius at t = 0 / cell)",
+          os.path.join(out, "clumps_vs_hratio.png"), "Fine Cartesian grids, particle number varied")
+
+    order = sorted(pairs, key=lambda p: (p[0]["particles"] != 20000 or p[0]["cell"] < 0.016,
+                                         -p[0]["cell"], p[0]["particles"]))
+    ncol = 4
+    nrow = (len(order) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.3 * ncol, 3.4 * nrow), squeeze=False)
+    im = None
+    for ax in axes.flat:
+        ax.set_xticks([]); ax.set_yticks([])
+    for ax, (r, snaps) in zip(axes.flat, order):
+        path = snaps.get(round(MAP_TIME, 6))
+        ax.set_title(f"cell {r['cell']}, N = {r['particles']}\n{r['cells_per_jeans']:.1f} cells/lambda_J, "
+                     f"h_SPH/h = {r['h_ratio']:.1f}, {fmt(at(r, MAP_TIME, 'clumps'), '.0f')} clumps", fontsize=7)
+        if path is None:
+            ax.text(0.5, 0.5, f"t = {MAP_TIME}: not reached", ha="center", va="center", transform=ax.transAxes)
+            continue
+        im = ax.imshow(sigma_map(path), origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-2.5, vmax=-0.5,
+                       cmap="inferno")
+    for ax in axes.flat[len(order):]:
+        ax.axis("off")
+    if im is not None:
+        fig.colorbar(im, ax=axes, shrink=0.6, label=f"log10 sigma at t = {MAP_TIME}")
+    fig.savefig(os.path.join(out, "maps_t10.png"), dpi=100)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
