@@ -9,6 +9,11 @@ Per run and output time (t = 5, 7.5, 10), from diagnostics.json and the snapshot
               imprint), averaged over the diagnostics' radial bins inside r = R_FOURIER; m3_m5 the mean
               of the m = 3 and m = 5 amplitudes in the same bins (the level without a 4-fold imprint:
               particle noise and spirals), m8 the next harmonic of the square
+  m4_cos      the grid-aligned part of the square: the mean over the same radial bins (0.1 wide) of
+              sum m cos(4 phi) / sum m from the snapshot, signed (the grid's imprint is mirror-symmetric
+              about the axes, so it has a cos(4 phi) part of one sign at all radii, while spirals and
+              noise average out); m4_sin the same with sin(4 phi), which the grid cannot produce (the
+              control)
   pairing     fraction of the particles inside r = R_FOURIER whose nearest neighbour is closer than
               PAIR_FACTOR x the local mean spacing sqrt(m / sigma) (SPH sigma of the snapshot);
               nn_median the median of that ratio
@@ -41,13 +46,24 @@ PAIR_FACTOR = 0.3   # "paired": nearest neighbour closer than this times sqrt(m 
 MAP_TIME = 10.0
 
 
-def pairing(path):
+def snapshot_metrics(path):
+    """pairing fraction, median nn / sqrt(m / sigma), and the grid-aligned m = 4 parts (see above)."""
     with h5py.File(path) as f:
         x, y, m, sig = f["x"][:], f["y"][:], f["m"][:], f["sigma"][:]
     d, _ = cKDTree(np.column_stack([x, y])).query(np.column_stack([x, y]), k=2)
     ratio = d[:, 1] / np.sqrt(m / sig)
-    inside = np.hypot(x, y) < R_FOURIER
-    return float(np.mean(ratio[inside] < PAIR_FACTOR)), float(np.median(ratio[inside]))
+    r, phi = np.hypot(x, y), np.arctan2(y, x)
+    inside = r < R_FOURIER
+    edges = np.arange(0.0, R_FOURIER + 1e-9, 0.1)
+    k = np.digitize(r, edges) - 1
+    cos4, sin4 = [], []
+    for b in range(len(edges) - 1):
+        sel = k == b
+        if sel.any():
+            cos4.append(np.sum(m[sel] * np.cos(4 * phi[sel])) / np.sum(m[sel]))
+            sin4.append(np.sum(m[sel] * np.sin(4 * phi[sel])) / np.sum(m[sel]))
+    return {"pairing": float(np.mean(ratio[inside] < PAIR_FACTOR)), "nn_median": float(np.median(ratio[inside])),
+            "m4_cos": float(np.mean(cos4)), "m4_sin": float(np.mean(sin4))}
 
 
 def fourier_means(series, rec):
@@ -90,7 +106,7 @@ def analyse(d):
                "lost": rec["lost"]["count"] if isinstance(rec["lost"], dict) and "count" in rec["lost"] else None}
         path = snaps.get(round(t, 6))
         if path is not None:
-            row["pairing"], row["nn_median"] = pairing(path)
+            row.update(snapshot_metrics(path))
         run["times"].append(row)
     return run, snaps
 
@@ -101,9 +117,10 @@ def at(run, t, key):
 
 
 def chart(runs, xkey, group, xlabel, path, title):
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    fig, axes = plt.subplots(1, 4, figsize=(18, 4))
     keys = [("clumps", "clumps"), ("pairing", f"fraction paired (nn < {PAIR_FACTOR} sqrt(m/sigma))"),
-            ("m4", f"m = 4 amplitude, mean over r < {R_FOURIER}")]
+            ("m4", f"m = 4 amplitude, mean over r < {R_FOURIER}"),
+            ("m4_cos", f"grid-aligned cos(4 phi) part, mean over r < {R_FOURIER}")]
     groups = sorted({r[group] for r in runs})
     styles = {5.0: ":", 7.5: "--", 10.0: "-"}
     for gi, g in enumerate(groups):
@@ -116,12 +133,16 @@ def chart(runs, xkey, group, xlabel, path, title):
             ax.set_ylabel(lab)
     for r in runs:   # the m = 3, 5 level at t = 10 as the reference for the m = 4 panel
         axes[2].plot(r[xkey], at(r, 10.0, "m3_m5"), "x", color="0.4")
+        axes[3].plot(r[xkey], at(r, 10.0, "m4_sin"), "+", color="0.4")
     axes[2].plot([], [], "x", color="0.4", label="mean of m = 3, 5 at t = 10")
+    axes[3].plot([], [], "+", color="0.4", label="sin(4 phi) part at t = 10 (control)")
+    axes[3].axhline(0, color="k", lw=0.5)
     for ax in axes:
         ax.set_xlabel(xlabel)
         ax.set_xscale("log")
     axes[0].set_yscale("symlog", linthresh=1)
     axes[2].legend(fontsize=6)
+    axes[3].legend(fontsize=6)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -142,8 +163,8 @@ def main():
 
     lines = ["| run | cell | N | cells / lambda_J | jeans_cells min / frac < 4 (t = 0) | h_SPH (t = 0) | h_SPH / h_grid "
              "| first clump | clumps t = 5 / 7.5 / 10 | paired t = 5 / 7.5 / 10 | m4 t = 5 / 7.5 / 10 (m3,5 at 10) "
-             "| dE/E, dL/L at 10 |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| cos4 / sin4 at 7.5 | cos4 / sin4 at 10 | dE/E, dL/L at 10 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(runs, key=lambda r: (r["particles"] != 20000, -r["cell"] if r["particles"] == 20000 else r["h_ratio"])):
         j = r["jeans_cells_t0"]
         lines.append(
@@ -153,6 +174,7 @@ def main():
             + " / ".join(fmt(at(r, t, "clumps"), "d") if not np.isnan(at(r, t, "clumps")) else "-" for t in TIMES) + " | "
             + " / ".join(fmt(at(r, t, "pairing"), ".3f") for t in TIMES) + " | "
             + " / ".join(fmt(at(r, t, "m4"), ".3f") for t in TIMES) + f" ({fmt(at(r, 10.0, 'm3_m5'), '.3f')}) | "
+            + " | ".join(f"{fmt(at(r, t, 'm4_cos'), '+.3f')} / {fmt(at(r, t, 'm4_sin'), '+.3f')}" for t in (7.5, 10.0)) + " | "
             f"{fmt(at(r, 10.0, 'energy_drift'), '.1e')}, {fmt(at(r, 10.0, 'angmom_drift'), '.1e')} |")
     open(os.path.join(out, "failure.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
