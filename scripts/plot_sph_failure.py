@@ -187,18 +187,20 @@ def main():
     chart(fine, "h_ratio", "cell", "h_SPH / h_grid (median support radius at t = 0 / cell)",
           os.path.join(out, "clumps_vs_hratio.png"), "Fine Cartesian grids, particle number varied")
 
-    order = sorted(pairs, key=lambda p: (p[0]["particles"] != 20000 or p[0]["cell"] < 0.016,
-                                         -p[0]["cell"], p[0]["particles"]))
+    # first row: the coarse-grid series fine to coarse; then the h_SPH / h_grid runs
+    coarse_row = lambda r: r["particles"] == 20000 and r["cell"] >= 0.016 - 1e-12
+    order = sorted(pairs, key=lambda p: (not coarse_row(p[0]),
+                                         p[0]["cell"] if coarse_row(p[0]) else -p[0]["cell"], p[0]["particles"]))
     ncol = 4
     nrow = (len(order) + ncol - 1) // ncol
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.3 * ncol, 3.4 * nrow), squeeze=False)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.5 * nrow), squeeze=False)
     im = None
     for ax in axes.flat:
         ax.set_xticks([]); ax.set_yticks([])
     for ax, (r, snaps) in zip(axes.flat, order):
         path = snaps.get(round(MAP_TIME, 6))
         ax.set_title(f"cell {r['cell']}, N = {r['particles']}\n{r['cells_per_jeans']:.1f} cells/lambda_J, "
-                     f"h_SPH/h = {r['h_ratio']:.1f}, {fmt(at(r, MAP_TIME, 'clumps'), '.0f')} clumps", fontsize=7)
+                     f"h_SPH/h = {r['h_ratio']:.1f}, {fmt(at(r, MAP_TIME, 'clumps'), '.0f')} clumps", fontsize=6.5)
         if path is None:
             ax.text(0.5, 0.5, f"t = {MAP_TIME}: not reached", ha="center", va="center", transform=ax.transAxes)
             continue
