@@ -8,7 +8,8 @@ Per run and output time (t = 5, 7.5, 10), from diagnostics.json and the snapshot
   m4          the m = 4 azimuthal Fourier amplitude |sum m e^{-4 i phi}| / sum m (the grid's square
               imprint), averaged over the diagnostics' radial bins inside r = R_FOURIER; m3_m5 the mean
               of the m = 3 and m = 5 amplitudes in the same bins (the level without a 4-fold imprint:
-              particle noise and spirals), m8 the next harmonic of the square
+              particle noise and spirals), m8 the next harmonic of the square; the same over the rim
+              bins R_FOURIER < r < R_RIM as m4_rim, m8_rim, m3_m5_rim
   m4_cos      the grid-aligned part of the square: the mean over the same radial bins (0.1 wide) of
               sum m cos(4 phi) / sum m from the snapshot, signed (the grid's imprint is mirror-symmetric
               about the axes, so it has a cos(4 phi) part of one sign at all radii, while spirals and
@@ -18,6 +19,7 @@ Per run and output time (t = 5, 7.5, 10), from diagnostics.json and the snapshot
               PAIR_FACTOR x the local mean spacing sqrt(m / sigma) (SPH sigma of the snapshot);
               nn_median the median of that ratio
   drift       the diagnostics' total energy and angular momentum drift (removed amounts included)
+Per run also the snapshot measures at t = 0 (the ring lattice of the initial conditions) as t0.
 Per run: cells per Jeans length lambda_J / cell with lambda_J = T / (G sigma) (c^2 = T, G = 1) taken
 from the t = 0 profiles (bins that hold particles; T proportional to sigma: one number for the disk), the diagnostics' own
 jeans_cells min and fraction below 4 at t = 0, and h_SPH / h_grid = median support radius at t = 0 /
@@ -43,6 +45,7 @@ from plot_sph import grid_step, load_run, record_at, sigma_map  # noqa: E402
 TIMES = [5.0, 7.5, 10.0]
 R_FOURIER = 1.8     # radial bins (and particles) inside this radius enter m4 and pairing
 PAIR_FACTOR = 0.3   # "paired": nearest neighbour closer than this times sqrt(m / sigma)
+R_RIM = 2.3         # the rim bins R_FOURIER < r < R_RIM: m4_rim, m8_rim, m3_m5_rim (where the disk "turns square")
 MAP_TIME = 10.0
 
 
@@ -68,8 +71,12 @@ def snapshot_metrics(path):
 
 def fourier_means(series, rec):
     bins = np.array(series["axes"]["fourier_r"])
-    a = np.array(rec["fourier"])[bins < R_FOURIER - 0.05 + 1e-9]   # bins wholly inside R_FOURIER
-    return float(a[:, 3].mean()), float(0.5 * (a[:, 2] + a[:, 4]).mean()), float(a[:, 7].mean())
+    f = np.array(rec["fourier"])
+    a = f[bins < R_FOURIER - 0.05 + 1e-9]   # bins wholly inside R_FOURIER
+    rim = f[(bins > R_FOURIER) & (bins < R_RIM)]
+    return {"m4": float(a[:, 3].mean()), "m3_m5": float(0.5 * (a[:, 2] + a[:, 4]).mean()), "m8": float(a[:, 7].mean()),
+            "m4_rim": float(rim[:, 3].mean()), "m8_rim": float(rim[:, 7].mean()),
+            "m3_m5_rim": float(0.5 * (rim[:, 2] + rim[:, 4]).mean())}
 
 
 def jeans_length(series):
@@ -95,12 +102,13 @@ def analyse(d):
            "steps": s["records"][-1]["step"], "t_last": s["records"][-1]["time"],
            "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
            "git_commit": s["provenance"]["git_commit"], "times": []}
+    if 0.0 in snaps:   # the initial ring lattice's level of the snapshot measures
+        run["t0"] = snapshot_metrics(snaps[0.0])
     for t in TIMES:
         rec = record_at(s, t)
         if rec is None:
             continue
-        m4, m35, m8 = fourier_means(s, rec)
-        row = {"time": t, "clumps": rec["clumps"], "m4": m4, "m3_m5": m35, "m8": m8,
+        row = {"time": t, "clumps": rec["clumps"], **fourier_means(s, rec),
                "energy_drift": rec["drift"]["energy"], "angmom_drift": rec["drift"]["angular_momentum"],
                "accreted": rec["accreted"]["count"] if isinstance(rec["accreted"], dict) and "count" in rec["accreted"] else None,
                "lost": rec["lost"]["count"] if isinstance(rec["lost"], dict) and "count" in rec["lost"] else None}
@@ -163,8 +171,8 @@ def main():
 
     lines = ["| run | cell | N | cells / lambda_J | jeans_cells min / frac < 4 (t = 0) | h_SPH (t = 0) | h_SPH / h_grid "
              "| first clump | clumps t = 5 / 7.5 / 10 | paired t = 5 / 7.5 / 10 | m4 t = 5 / 7.5 / 10 (m3,5 at 10) "
-             "| cos4 / sin4 at 7.5 | cos4 / sin4 at 10 | dE/E, dL/L at 10 |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| cos4 / sin4 at 7.5 | cos4 / sin4 at 10 | rim m4 / m8 (m3,5) at 10 | dE/E, dL/L at 10 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(runs, key=lambda r: (r["particles"] != 20000, -r["cell"] if r["particles"] == 20000 else r["h_ratio"])):
         j = r["jeans_cells_t0"]
         lines.append(
@@ -175,6 +183,7 @@ def main():
             + " / ".join(fmt(at(r, t, "pairing"), ".3f") for t in TIMES) + " | "
             + " / ".join(fmt(at(r, t, "m4"), ".3f") for t in TIMES) + f" ({fmt(at(r, 10.0, 'm3_m5'), '.3f')}) | "
             + " | ".join(f"{fmt(at(r, t, 'm4_cos'), '+.3f')} / {fmt(at(r, t, 'm4_sin'), '+.3f')}" for t in (7.5, 10.0)) + " | "
+            + f"{fmt(at(r, 10.0, 'm4_rim'), '.3f')} / {fmt(at(r, 10.0, 'm8_rim'), '.3f')} ({fmt(at(r, 10.0, 'm3_m5_rim'), '.3f')}) | "
             f"{fmt(at(r, 10.0, 'energy_drift'), '.1e')}, {fmt(at(r, 10.0, 'angmom_drift'), '.1e')} |")
     open(os.path.join(out, "failure.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
