@@ -125,6 +125,8 @@ def at(run, t, key):
 
 
 def chart(runs, xkey, group, xlabel, path, title):
+    if not runs:
+        return
     fig, axes = plt.subplots(1, 4, figsize=(18, 4))
     keys = [("clumps", "clumps"), ("pairing", f"fraction paired (nn < {PAIR_FACTOR} sqrt(m/sigma))"),
             ("m4", f"m = 4 amplitude, mean over r < {R_FOURIER}"),
