@@ -26,7 +26,8 @@ jeans_cells min and fraction below 4 at t = 0, and h_SPH / h_grid = median suppo
 cell.
 
 Writes OUT/failure.json, OUT/failure.md, OUT/clumps_vs_jeans.png, OUT/clumps_vs_hratio.png,
-OUT/maps_t10.png.
+OUT/maps_t10.png (log10 sigma at t = 10), OUT/pairs_t10.png (the particles in PAIR_BOX at t = 10 with the
+grid lines).
 
 Usage: /usr/bin/python3 scripts/plot_sph_failure.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
@@ -47,6 +48,7 @@ R_FOURIER = 1.8     # radial bins (and particles) inside this radius enter m4 an
 PAIR_FACTOR = 0.3   # "paired": nearest neighbour closer than this times sqrt(m / sigma)
 R_RIM = 2.3         # the rim bins R_FOURIER < r < R_RIM: m4_rim, m8_rim, m3_m5_rim (where the disk "turns square")
 MAP_TIME = 10.0
+PAIR_BOX = (0.7, 1.3, -0.3, 0.3)   # the box of pairs_t10.png
 
 
 def snapshot_metrics(path):
@@ -222,6 +224,32 @@ def main():
     if im is not None:
         fig.colorbar(im, ax=axes, shrink=0.6, label=f"log10 sigma at t = {MAP_TIME}")
     fig.savefig(os.path.join(out, "maps_t10.png"), dpi=100)
+    plt.close(fig)
+
+    # the particles themselves in a small box (pairs are below the maps' smoothing)
+    x0, x1, y0, y1 = PAIR_BOX
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.0 * ncol, 3.1 * nrow), squeeze=False)
+    for ax in axes.flat:
+        ax.set_xticks([]); ax.set_yticks([])
+    for ax, (r, snaps) in zip(axes.flat, order):
+        ax.set_title(f"cell {r['cell']}, N = {r['particles']}, h_SPH/h = {r['h_ratio']:.1f}\n"
+                     f"paired {fmt(at(r, MAP_TIME, 'pairing'), '.2f')}", fontsize=6.5)
+        path = snaps.get(round(MAP_TIME, 6))
+        if path is None:
+            continue
+        with h5py.File(path) as f:
+            x, y = f["x"][:], f["y"][:]
+        sel = (x > x0) & (x < x1) & (y > y0) & (y < y1)
+        ax.plot(x[sel], y[sel], ".", ms=1.5, color="k")
+        for g in np.arange(np.ceil(x0 / r["cell"]), np.floor(x1 / r["cell"]) + 1) * r["cell"]:
+            ax.axvline(g, color="C0", lw=0.2)
+        for g in np.arange(np.ceil(y0 / r["cell"]), np.floor(y1 / r["cell"]) + 1) * r["cell"]:
+            ax.axhline(g, color="C0", lw=0.2)
+        ax.set_xlim(x0, x1); ax.set_ylim(y0, y1); ax.set_aspect("equal")
+    for ax in axes.flat[len(order):]:
+        ax.axis("off")
+    fig.suptitle(f"particles at t = {MAP_TIME} in x {x0}..{x1}, y {y0}..{y1} (blue: grid lines)", fontsize=9)
+    fig.savefig(os.path.join(out, "pairs_t10.png"), dpi=110)
     plt.close(fig)
 
 
