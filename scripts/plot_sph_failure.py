@@ -168,7 +168,7 @@ def fmt(v, f):
 def main():
     out, dirs = sys.argv[1], sys.argv[2:]
     os.makedirs(out, exist_ok=True)
-    pairs = [analyse(d) for d in dirs]
+    pairs = sorted((analyse(d) for d in dirs), key=lambda p: p[0]["name"])   # independent of the argument order
     runs = [p[0] for p in pairs]
     json.dump({"times": TIMES, "r_fourier": R_FOURIER, "pair_factor": PAIR_FACTOR, "runs": runs},
               open(os.path.join(out, "failure.json"), "w"), indent=1)
@@ -181,7 +181,7 @@ def main():
         j = r["jeans_cells_t0"]
         lines.append(
             f"| {r['name']} | {r['cell']} | {r['particles']} | {r['cells_per_jeans']:.1f} | "
-            f"{j['min']:.2f} / {j['fraction_below_4']:.3f} | {r['h_sph_median_t0']:.4f} | {r['h_ratio']:.2f} | "
+            f"{j['min']:.2f} / {j['fraction_below_4']:.2g} | {r['h_sph_median_t0']:.4f} | {r['h_ratio']:.2f} | "
             f"{fmt(r['first_clump_time'], '.1f')} | "
             + " / ".join(fmt(at(r, t, "clumps"), "d") if not np.isnan(at(r, t, "clumps")) else "-" for t in TIMES) + " | "
             + " / ".join(fmt(at(r, t, "pairing"), ".3f") for t in TIMES) + " | "
