@@ -13,7 +13,8 @@ Per run and output time (t = 5, 7.5, 10), from diagnostics.json and the snapshot
   m4_cos      the grid-aligned part of the square: the mean over the same radial bins (0.1 wide) of
               sum m cos(4 phi) / sum m from the snapshot, signed (the grid's imprint is mirror-symmetric
               about the axes, so it has a cos(4 phi) part of one sign at all radii, while spirals and
-              noise average out); m4_sin the same with sin(4 phi), which the grid cannot produce (the
+              noise average out); m4_sin the same with sin(4 phi), which a static imprint of the grid
+              (origin on a cell corner) cannot produce, though one dragged by the rotation could (the
               control)
   pairing     fraction of the particles inside r = R_FOURIER whose nearest neighbour is closer than
               PAIR_FACTOR x the local mean spacing sqrt(m / sigma) (SPH sigma of the snapshot);
