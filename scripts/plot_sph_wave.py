@@ -115,7 +115,7 @@ def main():
         rel = None
         if pred > 0 and s2 > 0:
             rel = math.sqrt(s2) / math.sqrt(pred) - 1
-        row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "particles": s["records"][0]["particles"], "wavelength": lam,
+        row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "extent": scene_value(s, "wave.extent"), "particles": s["records"][0]["particles"], "wavelength": lam,
                "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
                "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
                "s2_measured": s2, "s2_wkb": wkb, "growth_rate_measured": signed_root(s2),
@@ -128,16 +128,16 @@ def main():
         curves.append((row, t, a, coef))
         print(f"{s['solver']:11s} h={h:<7g} lambda={lam:<5g} cells={cells:5.1f} F={F:.3f} "
               f"s2 measured {s2:+.3f}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
-    rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"]))
+    rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"], r["extent"]))
 
-    lines = ["| grid | kernel | h | particles | lambda | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
-             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| grid | kernel | h | particles | lambda | window (lambda) | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
+             "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         check = "-" if r["within_tolerance"] is None else ("yes" if r["within_tolerance"] else "**no**")
         if not r["resolved"]:
             check = "(under 8 cells)"
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.0f} %"
-        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | {r['cells_per_wavelength']:.1f} | "
+        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | +-{r['extent']:g} | {r['cells_per_wavelength']:.1f} | "
                      f"{r['F']:.3f} | {signed_root(r['s2_wkb']['gamma*T']['F=1']):+.3f} | "
                      f"{r['growth_rate_wkb']:+.3f} | {r['growth_rate_measured']:+.3f} | {err} | {check} |")
     note = ("s = sqrt(s^2) signed: negative values are -omega, the oscillation frequency of a stable wave. "
@@ -161,7 +161,7 @@ def main():
     ax[0].set_yscale("symlog", linthresh=1); ax[0].set_xlabel("t"); ax[0].set_ylabel("A(t) / A(0)  (dotted: fit)")
     ax[0].axvspan(*rows[0]["fit_window"], color="0.92"); ax[0].legend(fontsize=6)
     # The dispersion relation on the finest Cartesian grid: WKB with F = 1 and with F(k), measured points.
-    main = [r for r in rows if r["particles"] == n0]
+    main = [r for r in rows if r["particles"] == n0 and r["extent"] == 1]
     fine = [r for r in main if r["solver"] == "cartesian" and r["kernel"] == "paper"
             and r["h"] == min(x["h"] for x in main if x["solver"] == "cartesian")]
     if fine:
@@ -194,7 +194,7 @@ def main():
     # Particle number: the fine grid's lambda = 0.5 wave at each count.
     if fine:
         pts = sorted([r for r in rows if r["solver"] == "cartesian" and r["kernel"] == "paper" and r["h"] == fine[0]["h"]
-                      and r["wavelength"] == 0.5], key=lambda r: r["particles"])
+                      and r["wavelength"] == 0.5 and r["extent"] == 1], key=lambda r: r["particles"])
         ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_measured"] for r in pts], "ro-", label="SPH, measured")
         ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_wkb"] for r in pts], "bs--", mfc="none",
                        label="WKB with F(k)")
