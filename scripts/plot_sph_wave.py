@@ -101,6 +101,14 @@ def main():
         t, a = amplitude(s, ref, r0, lam)
         sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
         s2, coef = fit_mode(t[sel], a[sel])
+        # A single mode started from rest is monotonic in the window (cosh) or turns at most at
+        # t = pi / omega; an amplitude that first falls and then grows holds more than one k (the
+        # window's spread of wavenumbers reaches unstable longer waves): no single s fits it.
+        aw, tw = a[sel], t[sel]
+        i_min = int(np.argmin(aw))
+        mixed = 0 < i_min < len(aw) - 1 and aw[-1] > aw[i_min] * 1.05 and aw[0] > aw[i_min] * 1.05
+        late = tw >= tw[-1] - (tw[-1] - tw[0]) / 3
+        late_rate = float(np.polyfit(tw[late], np.log(abs(aw[late])), 1)[0])
         st = local_state(ref, r0)
         gamma = scene_value(s, "disk.gamma")
         k = 2 * math.pi / lam
@@ -113,12 +121,14 @@ def main():
         pred = wkb["gamma*T"]["F"]
         cells = lam / h
         rel = None
-        if pred > 0 and s2 > 0:
+        if pred > 0 and s2 > 0 and not mixed:
             rel = math.sqrt(s2) / math.sqrt(pred) - 1
         row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "extent": scene_value(s, "wave.extent"), "particles": s["records"][0]["particles"], "wavelength": lam,
                "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
                "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
-               "s2_measured": s2, "s2_wkb": wkb, "growth_rate_measured": signed_root(s2),
+               "s2_measured": None if mixed else s2, "s2_wkb": wkb, "mixed": bool(mixed),
+               "minimum": {"time": float(tw[i_min]), "A_over_A0": float(aw[i_min] / a[0])} if mixed else None,
+               "late_log_slope": late_rate, "growth_rate_measured": None if mixed else signed_root(s2),
                "growth_rate_wkb": signed_root(pred), "relative_error": rel,
                "resolved": cells >= RESOLVED_CELLS,
                "within_tolerance": None if rel is None or cells < RESOLVED_CELLS else abs(rel) <= TOLERANCE,
@@ -127,7 +137,7 @@ def main():
         rows.append(row)
         curves.append((row, t, a, coef))
         print(f"{s['solver']:11s} h={h:<7g} lambda={lam:<5g} cells={cells:5.1f} F={F:.3f} "
-              f"s2 measured {s2:+.3f}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
+              f"s2 measured {s2:+.3f}{' (mixed)' if mixed else ''}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
     rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"], r["extent"]))
 
     lines = ["| grid | kernel | h | particles | lambda | window (lambda) | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
@@ -137,9 +147,11 @@ def main():
         if not r["resolved"]:
             check = "(under 8 cells)"
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.0f} %"
+        meas = (f"mixed: falls to {r['minimum']['A_over_A0']:.2f} A(0) by t = {r['minimum']['time']:.1f}, then "
+                f"grows at {r['late_log_slope']:.2f}" if r["mixed"] else f"{r['growth_rate_measured']:+.3f}")
         lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | +-{r['extent']:g} | {r['cells_per_wavelength']:.1f} | "
                      f"{r['F']:.3f} | {signed_root(r['s2_wkb']['gamma*T']['F=1']):+.3f} | "
-                     f"{r['growth_rate_wkb']:+.3f} | {r['growth_rate_measured']:+.3f} | {err} | {check} |")
+                     f"{r['growth_rate_wkb']:+.3f} | {meas} | {err} | {check} |")
     note = ("s = sqrt(s^2) signed: negative values are -omega, the oscillation frequency of a stable wave. "
             "c^2 = gamma* T (adiabatic); sigma, kappa, T at r0 from the reference run's t = 0 record.")
     open(os.path.join(out, "wave.md"), "w").write("\n".join(lines) + "\n\n" + note + "\n")
@@ -153,11 +165,12 @@ def main():
     n0 = max(set(counts), key=counts.count) if rows else 0
     fig, ax = plt.subplots(1, 4, figsize=(19, 4.2))
     for row, t, a, coef in curves:
-        s = math.sqrt(abs(row["s2_measured"]))
-        model = coef[0] * (np.cosh(s * t) if row["s2_measured"] >= 0 else np.cos(s * t)) + coef[1]
-        lab = f"{row['solver'][:4]} h={row['h']:g} lambda={row['wavelength']:g}"
+        lab = f"{row['solver'][:4]} {row['kernel']} h={row['h']:g} lambda={row['wavelength']:g} N={row['particles']}"
         line, = ax[0].plot(t, a / row["amplitude_t0"], label=lab)
-        ax[0].plot(t, model / row["amplitude_t0"], ":", color=line.get_color())
+        if not row["mixed"]:
+            s = math.sqrt(abs(row["s2_measured"]))
+            model = coef[0] * (np.cosh(s * t) if row["s2_measured"] >= 0 else np.cos(s * t)) + coef[1]
+            ax[0].plot(t, model / row["amplitude_t0"], ":", color=line.get_color())
     ax[0].set_yscale("symlog", linthresh=1); ax[0].set_xlabel("t"); ax[0].set_ylabel("A(t) / A(0)  (dotted: fit)")
     ax[0].axvspan(*rows[0]["fit_window"], color="0.92"); ax[0].legend(fontsize=6)
     # The dispersion relation on the finest Cartesian grid: WKB with F = 1 and with F(k), measured points.
@@ -173,7 +186,11 @@ def main():
         ax[1].plot(lam, 2 * math.pi * st["sigma"] * kk - st["kappa2"] - st["T"] * kk ** 2, "k--", lw=0.8, label="WKB, F = 1, c^2 = T")
         ax[1].plot([r["wavelength"] for r in fine], [r["s2_wkb"]["gamma*T"]["F"] for r in fine], "bs", mfc="none",
                    label=f"WKB with measured F(k), h = {st['h']:g}")
-        ax[1].plot([r["wavelength"] for r in fine], [r["s2_measured"] for r in fine], "ro", label="SPH, measured")
+        ok = [r for r in fine if not r["mixed"]]
+        ax[1].plot([r["wavelength"] for r in ok], [r["s2_measured"] for r in ok], "ro", label="SPH, measured")
+        for r in fine:
+            if r["mixed"]:
+                ax[1].annotate("mixed", (r["wavelength"], r["s2_wkb"]["gamma*T"]["F"]), fontsize=7, color="r")
         ax[1].axhline(0, color="0.6", lw=0.5)
         ax[1].set_xlabel("wavelength"); ax[1].set_ylabel("s^2 = -omega^2"); ax[1].legend(fontsize=7)
         ax[1].set_title(f"r0 = {st['r0']}, N = {st['particles']}", fontsize=9)
@@ -184,7 +201,8 @@ def main():
         for lam in sorted({r["wavelength"] for r in sel}):
             pts = sorted([r for r in sel if r["wavelength"] == lam], key=lambda r: r["cells_per_wavelength"])
             c = [r["cells_per_wavelength"] for r in pts]
-            line, = ax[2].semilogx(c, [r["growth_rate_measured"] for r in pts], mark + "-", label=f"{name} lambda={lam:g}: SPH")
+            meas = [np.nan if r["mixed"] else r["growth_rate_measured"] for r in pts]
+            line, = ax[2].semilogx(c, meas, mark + "-", label=f"{name} lambda={lam:g}: SPH (gaps: mixed)")
             ax[2].semilogx(c, [r["growth_rate_wkb"] for r in pts], mark + "--", mfc="none", color=line.get_color(),
                            label=f"{name} lambda={lam:g}: WKB with F(k)")
     ax[2].axhline(signed_root(rows[0]["s2_wkb"]["gamma*T"]["F=1"]) if rows else 0, color="k", lw=0.6, ls=":")
@@ -192,14 +210,17 @@ def main():
     ax[2].set_xlabel("cells per wavelength"); ax[2].set_ylabel("s (negative: -omega)"); ax[2].legend(fontsize=6)
     ax[2].set_title(f"N = {n0}; dotted: WKB with F = 1", fontsize=9)
     # Particle number: the fine grid's lambda = 0.5 wave at each count.
-    if fine:
+    if fine and any(r["particles"] != n0 for r in rows if r["wavelength"] == 0.5 and r["h"] == fine[0]["h"]):
         pts = sorted([r for r in rows if r["solver"] == "cartesian" and r["kernel"] == "paper" and r["h"] == fine[0]["h"]
                       and r["wavelength"] == 0.5 and r["extent"] == 1], key=lambda r: r["particles"])
-        ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_measured"] for r in pts], "ro-", label="SPH, measured")
+        ax[3].semilogx([r["particles"] for r in pts], [np.nan if r["mixed"] else r["growth_rate_measured"] for r in pts],
+                       "ro-", label="SPH, measured")
         ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_wkb"] for r in pts], "bs--", mfc="none",
                        label="WKB with F(k)")
         ax[3].set_xlabel("particles"); ax[3].set_ylabel("s"); ax[3].legend(fontsize=7)
         ax[3].set_title(f"lambda = 0.5, Cartesian h = {fine[0]['h']:g}", fontsize=9)
+    else:
+        ax[3].set_axis_off()
     fig.tight_layout(); fig.savefig(os.path.join(out, "wave.png"), dpi=110)
 
 
