@@ -54,32 +54,35 @@ double Wave::displacement(double r) const {
   return -(amplitude / k) * std::sin(k * (r - centre)) * w * w;
 }
 
-void impose_wave(Particles& p, const Wave& wave) {
-  // The unperturbed v_phi(r): particles sit on rings, so one (r, v_phi) per ring, interpolated linearly.
+RotationCurve::RotationCurve(const Particles& p) {
   std::vector<std::pair<double, double>> table;
   table.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) table.emplace_back(std::hypot(p.x[i], p.y[i]), std::hypot(p.vx[i], p.vy[i]));
   std::sort(table.begin(), table.end());
-  std::vector<double> rs, vs;
-  for (std::size_t a = 0; a < table.size();) {  // the ring's mean v_phi
+  for (std::size_t a = 0; a < table.size();) {  // one ring: the same radius to round-off
     std::size_t b = a;
     double sum = 0;
     while (b < table.size() && table[b].first - table[a].first < 1e-12 * table[a].first) sum += table[b++].second;
-    rs.push_back(table[a].first);
-    vs.push_back(sum / static_cast<double>(b - a));
+    r_.push_back(table[a].first);
+    v_.push_back(sum / static_cast<double>(b - a));
     a = b;
   }
-  auto vphi = [&](double r) {
-    const auto it = std::lower_bound(rs.begin(), rs.end(), r);
-    if (it == rs.begin()) return vs.front();
-    if (it == rs.end()) return vs.back();
-    const std::size_t k = static_cast<std::size_t>(it - rs.begin());
-    const double f = (r - rs[k - 1]) / (rs[k] - rs[k - 1]);
-    return (1 - f) * vs[k - 1] + f * vs[k];
-  };
+}
+
+double RotationCurve::at(double r) const {
+  const auto it = std::lower_bound(r_.begin(), r_.end(), r);
+  if (it == r_.begin()) return v_.front();
+  if (it == r_.end()) return v_.back();
+  const std::size_t k = static_cast<std::size_t>(it - r_.begin());
+  const double f = (r - r_[k - 1]) / (r_[k] - r_[k - 1]);
+  return (1 - f) * v_[k - 1] + f * v_[k];
+}
+
+void impose_wave(Particles& p, const Wave& wave) {
+  const RotationCurve curve(p);  // the unperturbed equilibrium
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = std::hypot(p.x[i], p.y[i]), r_new = r + wave.displacement(r);
-    const double c = p.x[i] / r, s = p.y[i] / r, v = vphi(r_new);
+    const double c = p.x[i] / r, s = p.y[i] / r, v = curve.at(r_new);
     p.x[i] = r_new * c;
     p.y[i] = r_new * s;
     p.vx[i] = -v * s;

@@ -157,6 +157,7 @@ Scene extract(const toml::table& t) {
   s.ring_amplitude = r.num("rings.amplitude");
   s.ring_width = r.num("rings.width");
   s.ring_centres = r.list("rings.centres");
+  s.rings_balanced = r.flag("rings.balanced");
   s.wave_amplitude = r.num("wave.amplitude");
   s.wave_length = r.num("wave.wavelength");
   s.wave_centre = r.num("wave.centre");

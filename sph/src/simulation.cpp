@@ -12,6 +12,7 @@
 #include <csignal>
 #include <fstream>
 #include <numbers>
+#include <optional>
 
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/cartesian_solver.hpp"
@@ -132,38 +133,30 @@ void Simulation::initialise() {
     converge.method = SolveMethod::direct;
     cylinder->set_control(converge);
   }
-  PlacementReport placed;
-  particles_ = place_disk(disk_, static_cast<std::size_t>(scene_.particles), scene_.accretion_radius, scene_.eta,
-                          static_cast<unsigned long long>(scene_.seed), placed);
-  Particles& p = particles_;
-  remove_particles();  // a ring at the very edge of a grid's kept region
-  // Entropy from T(r) of the unperturbed profile and the particle's own SPH sigma: p* = T sigma.
-  hydro_.density(p);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    p.entropy[i] = disk_.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.gamma);
-  // Rotational equilibrium v_phi^2 / r = -g_r with the code's own pressure force and gravity at the
-  // particles (PAPER.md 2), v = 0 while measuring so no viscosity acts.
-  compute_forces();
-  state_.gravity_iterations = 0;
-  double clamped = 0;
-  std::int64_t clamped_count = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = std::hypot(p.x[i], p.y[i]);
-    const double ar = (p.ax[i] * p.x[i] + p.ay[i] * p.y[i]) / r;
-    double v2 = -r * ar;
-    if (v2 < 0) {  // pressure wins in the thin rim layer: clamp v_phi^2 at zero
-      v2 = 0;
-      clamped += p.m[i];
-      ++clamped_count;
-    }
-    const double v = std::sqrt(v2);
-    p.vx[i] = -v * p.y[i] / r;
-    p.vy[i] = v * p.x[i] / r;
+  // rings.balanced = false: the rings start with the rotation of the disk without them (measured on
+  // that disk's own particles), not in balance with their own pressure and gravity, which would make
+  // them a steady state of the linear equations (see impose_wave).
+  std::optional<RotationCurve> smooth;
+  if (!scene_.rings_balanced && disk_.amplitude > 0) {
+    DiskModel without = disk_;
+    without.amplitude = 0;
+    place_in_equilibrium(without);
+    smooth.emplace(particles_);
   }
+  const PlacementReport placed = place_in_equilibrium(disk_);
+  Particles& p = particles_;
+  if (smooth)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = std::hypot(p.x[i], p.y[i]), v = smooth->at(r);
+      p.vx[i] = -v * p.y[i] / r;
+      p.vy[i] = v * p.x[i] / r;
+    }
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
+  const double clamped = state_.rim_clamped_mass;
+  const std::int64_t clamped_count = state_.rim_clamped_count;
   state_ = RunState{};
   state_.rim_clamped_mass = clamped;
   state_.rim_clamped_count = clamped_count;
@@ -172,6 +165,7 @@ void Simulation::initialise() {
   state_.energy0 = b.energy();
   state_.lz0 = b.lz;
   initial_ = {{"rings", placed.rings},
+              {"rings_balanced", !smooth},
               {"particles", p.size()},
               {"particle_mass", p.m.empty() ? 0.0 : p.m[0]},
               {"mass_on_particles", placed.mass_placed},
@@ -179,6 +173,40 @@ void Simulation::initialise() {
               {"rim_clamped_mass", clamped},
               {"rim_clamped_count", clamped_count},
               {"rim_clamped_fraction", clamped / placed.mass_placed}};
+}
+
+PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
+  PlacementReport placed;
+  particles_ = place_disk(disk, static_cast<std::size_t>(scene_.particles), scene_.accretion_radius, scene_.eta,
+                          static_cast<unsigned long long>(scene_.seed), placed);
+  Particles& p = particles_;
+  remove_particles();  // a ring at the very edge of a grid's kept region
+  // Entropy from T(r) of the unperturbed profile and the particle's own SPH sigma: p* = T sigma.
+  hydro_.density(p);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.entropy[i] = disk.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.gamma);
+  // Rotational equilibrium v_phi^2 / r = -g_r with the code's own pressure force and gravity at the
+  // particles (PAPER.md 2), v = 0 while measuring so no viscosity acts.
+  std::fill(p.vx.begin(), p.vx.end(), 0.0);
+  std::fill(p.vy.begin(), p.vy.end(), 0.0);
+  compute_forces();
+  state_.gravity_iterations = 0;
+  state_.rim_clamped_mass = 0;
+  state_.rim_clamped_count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    const double ar = (p.ax[i] * p.x[i] + p.ay[i] * p.y[i]) / r;
+    double v2 = -r * ar;
+    if (v2 < 0) {  // pressure wins in the thin rim layer: clamp v_phi^2 at zero
+      v2 = 0;
+      state_.rim_clamped_mass += p.m[i];
+      ++state_.rim_clamped_count;
+    }
+    const double v = std::sqrt(v2);
+    p.vx[i] = -v * p.y[i] / r;
+    p.vy[i] = v * p.x[i] / r;
+  }
+  return placed;
 }
 
 void Simulation::restore(const Snapshot& s) {

@@ -142,3 +142,38 @@ TEST(InitialConditions, RimClampAffectsOnlyAThinLayer) {
               residual[residual.size() * 99 / 100]);
   EXPECT_LT(residual[residual.size() / 2], 1e-3);
 }
+
+// rings.balanced = false gives the rings the rotation of the disk without them: v_phi^2(r) stays as
+// smooth across a ring as the ringless disk's, while the balanced rings show their own pressure and
+// gravity (a bump of v_phi^2 about a straight line through the ring's neighbourhood).
+TEST(InitialConditions, UnbalancedRingsKeepTheSmoothRotation) {
+  auto wiggle = [](const std::vector<std::string>& sets) {
+    Simulation sim(load_scene(std::string(DISKGRAV_SCENES) + "/default.toml", sets));
+    sim.initialise();
+    const Particles& p = sim.particles();
+    std::vector<double> r, v2;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double ri = std::hypot(p.x[i], p.y[i]);
+      if (std::abs(ri - 1.2) < 0.12) {
+        r.push_back(ri);
+        v2.push_back(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+      }
+    }
+    // Least-squares line through (r, v^2); the largest residual.
+    const double n = static_cast<double>(r.size());
+    double sr = 0, sv = 0, srr = 0, srv = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) sr += r[k], sv += v2[k], srr += r[k] * r[k], srv += r[k] * v2[k];
+    const double b = (n * srv - sr * sv) / (n * srr - sr * sr), a = (sv - b * sr) / n;
+    double worst = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) worst = std::max(worst, std::abs(v2[k] - a - b * r[k]));
+    return worst;
+  };
+  const std::vector<std::string> common = {"particles=20000", "gravity.cell=0.08", "rings.amplitude=0.01"};
+  auto with = [&](const char* s) { auto v = common; v.push_back(s); return v; };
+  const double balanced = wiggle(with("rings.balanced=true")), unbalanced = wiggle(with("rings.balanced=false")),
+               ringless = wiggle(with("rings.amplitude=0"));
+  std::printf("max |v^2 - line| over r = 1.08..1.32: balanced %.2e, unbalanced %.2e, no rings %.2e\n", balanced, unbalanced,
+              ringless);
+  EXPECT_LT(unbalanced, 2 * ringless);
+  EXPECT_GT(balanced, 3 * unbalanced);
+}

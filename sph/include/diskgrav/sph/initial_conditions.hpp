@@ -30,6 +30,17 @@ struct PlacementReport {
   double mass_not_placed = 0;    // the disk's mass inside the inner (accretion) radius
 };
 
+// v_phi(r) of a disk whose particles sit on rings: each ring's mean v_phi, linear between ring radii
+// (constant beyond the first and last ring).
+class RotationCurve {
+ public:
+  explicit RotationCurve(const Particles& p);
+  double at(double r) const;
+
+ private:
+  std::vector<double> r_, v_;
+};
+
 // One axisymmetric wave of the surface density, delta sigma / sigma = amplitude cos(k (r - centre)) w(r),
 // w(r) = cos^2(pi (r - centre) / (2 L)) for |r - centre| < L = extent * wavelength (issue 4, ring growth
 // against linear theory).

@@ -15,6 +15,7 @@ struct Scene {
   // [rings]
   double ring_amplitude = 0, ring_width = 0;
   std::vector<double> ring_centres;
+  bool rings_balanced = true;
   // [wave]
   double wave_amplitude = 0, wave_length = 0, wave_centre = 0, wave_extent = 0, wave_fit_start = 0, wave_fit_end = 0;
   // [particles]
