@@ -127,6 +127,12 @@ def seed_of(series):
     return scene_value(series, "particles.seed")
 
 
+def rings_balanced(series):
+    """rings.balanced of the run (runs made before the key existed had balanced rings)."""
+    import tomllib
+    return tomllib.loads(series["scene_toml"])["rings"].get("balanced", True)
+
+
 def fig1(out, loaded):
     im = None
     fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
@@ -159,20 +165,24 @@ def fig2(out, loaded):
                "particles": s["records"][0]["particles"], "seed": seed_of(s), "time": rec["time"],
                "r": s["axes"]["r"], "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
                "ring_centres": s["axes"]["ring_centres"], "clumps": rec["clumps"],
+               "rings_balanced": rings_balanced(s),
                "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
                "git_commit": s["provenance"]["git_commit"]}
         runs.append(run)
-        groups.setdefault((run["scene"], run["solver"], run["h"], run["particles"]), []).append(run)
+        groups.setdefault((run["scene"], run["solver"], run["h"], run["particles"], run["rings_balanced"]), []).append(run)
     configs = []
     plt.figure(figsize=(6.5, 4.3))
-    for (scene, solver, h, n), members in sorted(groups.items(), key=lambda g: (g[0][1], g[0][2], g[0][3])):
+    for (scene, solver, h, n, bal), members in sorted(groups.items(), key=lambda g: (not g[0][4], g[0][1], g[0][2], g[0][3])):
         sig = np.array([m["sigma"] for m in members])
         amp = np.array([m["ring_amplitude"] for m in members])
         mean, std = sig.mean(axis=0), sig.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(sig.shape[1])
         r = members[0]["r"]
-        line, = plt.plot(r, mean, label=f"{solver} h={h}, N={n} ({len(members)} seed{'s' if len(members) > 1 else ''})")
+        tag = "" if bal else ", rings unbalanced"
+        line, = plt.plot(r, mean, "-" if bal else "--",
+                         label=f"{solver} h={h}, N={n}{tag} ({len(members)} seed{'s' if len(members) > 1 else ''})")
         plt.fill_between(r, mean - std, mean + std, color=line.get_color(), alpha=0.25, lw=0)
-        configs.append({"scene": scene, "solver": solver, "h": h, "particles": n, "seeds": [m["seed"] for m in members],
+        configs.append({"scene": scene, "solver": solver, "h": h, "particles": n, "rings_balanced": bal,
+                        "seeds": [m["seed"] for m in members],
                         "ring_centres": members[0]["ring_centres"],
                         "ring_amplitude_mean": amp.mean(axis=0).tolist(),
                         "ring_amplitude_std": (amp.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(amp.shape[1])).tolist(),
@@ -188,17 +198,22 @@ def fig2(out, loaded):
              "|---|---|" + "---|" * len(configs[0]["ring_centres"])] if configs else []
     for c in configs:
         cells = " | ".join(f"{m:.4f} +- {e:.4f}" for m, e in zip(c["ring_amplitude_mean"], c["ring_amplitude_std"]))
-        lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} | {len(c['seeds'])} | {cells} |")
+        tag = "" if c["rings_balanced"] else ", rings unbalanced"
+        lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']}{tag} | {len(c['seeds'])} | {cells} |")
     # Differences from the cylindrical configuration with the most particles, with the standard error
     # sqrt(s_a^2 / n_a + s_b^2 / n_b) of the difference of two means.
-    cyl = sorted([c for c in configs if c["solver"] == "cylindrical"], key=lambda c: -c["particles"])
-    if cyl:
+    for bal in (True, False):
+        same = [c for c in configs if c["rings_balanced"] == bal]
+        cyl = sorted([c for c in same if c["solver"] == "cylindrical"], key=lambda c: (-len(c["seeds"]), -c["particles"]))
+        if not cyl:
+            continue
         a = cyl[0]
-        lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']} minus each "
-                      "configuration (+- the standard error of the difference):", "",
+        tag = "" if bal else ", rings unbalanced"
+        lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']}{tag} minus each "
+                      "configuration (+- the standard error of the difference of the means):", "",
                   "| configuration | " + " | ".join(f"ring r = {c}" for c in a["ring_centres"]) + " |",
                   "|---|" + "---|" * len(a["ring_centres"])]
-        for c in configs:
+        for c in same:
             if c is a:
                 continue
             cells = []
@@ -206,7 +221,7 @@ def fig2(out, loaded):
                 d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
                 e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
                 cells.append(f"{d:+.4f} +- {e:.4f}")
-            lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} | " + " | ".join(cells) + " |")
+            lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} ({len(c['seeds'])} seed{'s' if len(c['seeds']) > 1 else ''}) | " + " | ".join(cells) + " |")
     open(os.path.join(out, "fig2.md"), "w").write(
         f"Ring amplitude (peak sigma within width / 2 of the centre minus the Maclaurin sigma there) at t = {FIG2_TIME}, "
         "mean +- standard deviation over the noise seeds.\n\n" + "\n".join(lines) + "\n")
