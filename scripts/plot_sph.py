@@ -237,7 +237,7 @@ def growth(out, loaded):
         for d, s in cyl:
             recs = [r for r in s["records"] if r["step"] > 0]
             t = [r["time"] for r in recs]
-            mode = scene_value(s, "gravity.mode")
+            mode = f"N={s['records'][0]['particles']} {scene_value(s, 'gravity.mode')}"
             ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs],
                         label=f"{mode}: residual after the step's sweeps")
             ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label=f"{mode}: sweeps in the last step")
