@@ -69,11 +69,16 @@ def sigma_map(path, extent=2.3, n=400):
         return np.log10(sig.T)
 
 
-def scene_value(series, key):
-    """A scene value of the run (its merged scene TOML), key as "section.leaf"."""
+_REQUIRED = object()
+
+
+def scene_value(series, key, default=_REQUIRED):
+    """A scene value of the run (its merged scene TOML), key as "section.leaf"; `default` for runs made
+    before the key existed."""
     import tomllib
     section, leaf = key.split(".")
-    return tomllib.loads(series["scene_toml"])[section][leaf]
+    table = tomllib.loads(series["scene_toml"])[section]
+    return table[leaf] if default is _REQUIRED else table.get(leaf, default)
 
 
 def local_state(series, c, rec=None):
@@ -127,12 +132,6 @@ def seed_of(series):
     return scene_value(series, "particles.seed")
 
 
-def rings_balanced(series):
-    """rings.balanced of the run (runs made before the key existed had balanced rings)."""
-    import tomllib
-    return tomllib.loads(series["scene_toml"])["rings"].get("balanced", True)
-
-
 def fig1(out, loaded):
     im = None
     fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
@@ -165,7 +164,7 @@ def fig2(out, loaded):
                "particles": s["records"][0]["particles"], "seed": seed_of(s), "time": rec["time"],
                "r": s["axes"]["r"], "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
                "ring_centres": s["axes"]["ring_centres"], "clumps": rec["clumps"],
-               "rings_balanced": rings_balanced(s),
+               "rings_balanced": scene_value(s, "rings.balanced", True),  # runs before the key: balanced
                "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
                "git_commit": s["provenance"]["git_commit"]}
         runs.append(run)

@@ -83,6 +83,52 @@ def signed_root(s2):
     return math.copysign(math.sqrt(abs(s2)), s2)
 
 
+def analyse(exe, s, ref):
+    """One wave run against its reference: A(t), the fitted s^2 (None when mixed), the local disk, F(k)
+    on the run's grid and the WKB s^2 with c^2 = gamma* T and T, with F(k) and with F = 1.
+    Returns (row, t, A, fit coefficients)."""
+    lam, r0 = scene_value(s, "wave.wavelength"), scene_value(s, "wave.centre")
+    window = (scene_value(s, "wave.fit_start"), scene_value(s, "wave.fit_end"))
+    t, a = amplitude(s, ref, r0, lam)
+    sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
+    s2, coef = fit_mode(t[sel], a[sel])
+    # A single mode started from rest is monotonic in the window (cosh) or turns at most at
+    # t = pi / omega; an amplitude that first falls and then grows holds more than one k (the
+    # window's spread of wavenumbers reaches unstable longer waves): no single s fits it.
+    aw, tw = a[sel], t[sel]
+    i_min = int(np.argmin(aw))
+    mixed = 0 < i_min < len(aw) - 1 and aw[-1] > aw[i_min] * 1.05 and aw[0] > aw[i_min] * 1.05
+    late = tw >= tw[-1] - (tw[-1] - tw[0]) / 3
+    late_rate = float(np.polyfit(tw[late], np.log(abs(aw[late])), 1)[0])
+    st = local_state(ref, r0)
+    gamma = scene_value(s, "disk.gamma")
+    k = 2 * math.pi / lam
+    h = grid_step(s)
+    F = response(exe, s["solver"], h, lam, kernel=kernel(s))
+    wkb = {}
+    for name, c2 in (("gamma*T", gamma * st["T"]), ("T", st["T"])):
+        wkb[name] = {"F=1": 2 * math.pi * st["sigma"] * k - st["kappa2"] - c2 * k * k,
+                     "F": 2 * math.pi * st["sigma"] * k * F - st["kappa2"] - c2 * k * k}
+    pred = wkb["gamma*T"]["F"]
+    cells = lam / h
+    rel = None
+    if pred > 0 and s2 > 0 and not mixed:
+        rel = math.sqrt(s2) / math.sqrt(pred) - 1
+    row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "extent": scene_value(s, "wave.extent"),
+           "particles": s["records"][0]["particles"], "wavelength": lam,
+           "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
+           "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
+           "s2_measured": None if mixed else s2, "s2_wkb": wkb, "mixed": bool(mixed),
+           "minimum": {"time": float(tw[i_min]), "A_over_A0": float(aw[i_min] / a[0])} if mixed else None,
+           "late_log_slope": late_rate, "growth_rate_measured": None if mixed else signed_root(s2),
+           "growth_rate_wkb": signed_root(pred), "relative_error": rel,
+           "resolved": cells >= RESOLVED_CELLS,
+           "within_tolerance": None if rel is None or cells < RESOLVED_CELLS else abs(rel) <= TOLERANCE,
+           "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+           "git_commit": s["provenance"]["git_commit"], "t": t.tolist(), "A": a.tolist()}
+    return row, t, a, coef
+
+
 def main():
     exe, out, dirs = sys.argv[1], sys.argv[2], sys.argv[3:]
     os.makedirs(out, exist_ok=True)
@@ -96,48 +142,13 @@ def main():
         if key(s) not in refs:
             sys.exit(f"plot_sph_wave: run {s['scene']} {key(s)} has no reference run (wave.amplitude = 0)")
         ref = refs[key(s)]
-        lam, r0 = scene_value(s, "wave.wavelength"), scene_value(s, "wave.centre")
-        window = (scene_value(s, "wave.fit_start"), scene_value(s, "wave.fit_end"))
-        t, a = amplitude(s, ref, r0, lam)
-        sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
-        s2, coef = fit_mode(t[sel], a[sel])
-        # A single mode started from rest is monotonic in the window (cosh) or turns at most at
-        # t = pi / omega; an amplitude that first falls and then grows holds more than one k (the
-        # window's spread of wavenumbers reaches unstable longer waves): no single s fits it.
-        aw, tw = a[sel], t[sel]
-        i_min = int(np.argmin(aw))
-        mixed = 0 < i_min < len(aw) - 1 and aw[-1] > aw[i_min] * 1.05 and aw[0] > aw[i_min] * 1.05
-        late = tw >= tw[-1] - (tw[-1] - tw[0]) / 3
-        late_rate = float(np.polyfit(tw[late], np.log(abs(aw[late])), 1)[0])
-        st = local_state(ref, r0)
-        gamma = scene_value(s, "disk.gamma")
-        k = 2 * math.pi / lam
-        h = grid_step(s)
-        F = response(exe, s["solver"], h, lam, kernel=kernel(s))
-        wkb = {}
-        for name, c2 in (("gamma*T", gamma * st["T"]), ("T", st["T"])):
-            wkb[name] = {"F=1": 2 * math.pi * st["sigma"] * k - st["kappa2"] - c2 * k * k,
-                         "F": 2 * math.pi * st["sigma"] * k * F - st["kappa2"] - c2 * k * k}
-        pred = wkb["gamma*T"]["F"]
-        cells = lam / h
-        rel = None
-        if pred > 0 and s2 > 0 and not mixed:
-            rel = math.sqrt(s2) / math.sqrt(pred) - 1
-        row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "extent": scene_value(s, "wave.extent"), "particles": s["records"][0]["particles"], "wavelength": lam,
-               "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
-               "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
-               "s2_measured": None if mixed else s2, "s2_wkb": wkb, "mixed": bool(mixed),
-               "minimum": {"time": float(tw[i_min]), "A_over_A0": float(aw[i_min] / a[0])} if mixed else None,
-               "late_log_slope": late_rate, "growth_rate_measured": None if mixed else signed_root(s2),
-               "growth_rate_wkb": signed_root(pred), "relative_error": rel,
-               "resolved": cells >= RESOLVED_CELLS,
-               "within_tolerance": None if rel is None or cells < RESOLVED_CELLS else abs(rel) <= TOLERANCE,
-               "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
-               "git_commit": s["provenance"]["git_commit"], "t": t.tolist(), "A": a.tolist()}
+        row, t, a, coef = analyse(exe, s, ref)
         rows.append(row)
         curves.append((row, t, a, coef))
-        print(f"{s['solver']:11s} h={h:<7g} lambda={lam:<5g} cells={cells:5.1f} F={F:.3f} "
-              f"s2 measured {s2:+.3f}{' (mixed)' if mixed else ''}  WKB(F) {pred:+.3f}  WKB(F=1) {wkb['gamma*T']['F=1']:+.3f}", flush=True)
+        wkb = row["s2_wkb"]["gamma*T"]
+        measured = "mixed" if row["mixed"] else f"{row['s2_measured']:+.3f}"
+        print(f"{s['solver']:11s} h={row['h']:<7g} lambda={row['wavelength']:<5g} cells={row['cells_per_wavelength']:5.1f} "
+              f"F={row['F']:.3f} s2 measured {measured}  WKB(F) {wkb['F']:+.3f}  WKB(F=1) {wkb['F=1']:+.3f}", flush=True)
     rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"], r["extent"]))
 
     lines = ["| grid | kernel | h | particles | lambda | window (lambda) | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "

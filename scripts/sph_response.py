@@ -49,17 +49,24 @@ def grid_phi(exe, solver, k, L, tmp, cell=None, deposit="centre", kernel="paper"
             - grid_phi_of(exe, solver, k, L, tmp, 0.0, cell, deposit, kernel))  # b + sigma1, b
 
 
+def tent(sub=8):
+    """Midpoint points u in (-1, 1) (units of the cell) and weights of the cloud-in-cell tent 1 - |u|,
+    normalised to sum 1, `sub` points per cell step."""
+    u = (np.arange(2 * sub) + 0.5) / sub - 1
+    w = 1 - abs(u)
+    return u, w / w.sum()
+
+
 def tent_average(f, centres_r, h, sub=8):
     """The cloud-in-cell deposit of a continuum: each cell takes the field weighted by the tent
     (1 - |dx| / h)(1 - |dy| / h) over [-h, h]^2 around its centre (what SPH particles dense enough
-    deposit); midpoint rule with `sub` points per cell step. `centres_r(dx, dy)` gives the radii."""
-    u = (np.arange(2 * sub) + 0.5) / sub - 1  # in units of h
-    w = 1 - abs(u)
+    deposit). `centres_r(dx, dy)` gives the radii."""
+    u, w = tent(sub)
     total = 0.0
     for ux, wx in zip(u, w):
         for uy, wy in zip(u, w):
             total = total + wx * wy * f(centres_r(ux * h, uy * h))
-    return total / (w.sum() ** 2)
+    return total
 
 
 def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre", kernel="paper"):
@@ -81,8 +88,7 @@ def grid_phi_of(exe, solver, k, L, tmp, wave, cell=None, deposit="centre", kerne
             nr, nphi = int(round(4 / hr)), 256
             rc = (np.arange(nr) + 0.5) * hr
             if deposit == "cic":  # radial tent only: the wave is axisymmetric
-                u = (np.arange(16) + 0.5) / 8 - 1
-                col = sum((1 - abs(x)) * field(abs(rc + x * hr)) for x in u) / sum(1 - abs(u))
+                col = sum(wx * field(abs(rc + ux * hr)) for ux, wx in zip(*tent()))
             else:
                 col = field(rc)
             f["sigma"] = np.tile(col, (nphi, 1))

@@ -54,6 +54,12 @@ double Wave::displacement(double r) const {
   return -(amplitude / k) * std::sin(k * (r - centre)) * w * w;
 }
 
+void set_circular_velocity(Particles& p, std::size_t i, double v_phi) {
+  const double r = std::hypot(p.x[i], p.y[i]);
+  p.vx[i] = -v_phi * p.y[i] / r;
+  p.vy[i] = v_phi * p.x[i] / r;
+}
+
 RotationCurve::RotationCurve(const Particles& p) {
   std::vector<std::pair<double, double>> table;
   table.reserve(p.size());
@@ -78,16 +84,18 @@ double RotationCurve::at(double r) const {
   return (1 - f) * v_[k - 1] + f * v_[k];
 }
 
+void RotationCurve::apply(Particles& p) const {
+  for (std::size_t i = 0; i < p.size(); ++i) set_circular_velocity(p, i, at(std::hypot(p.x[i], p.y[i])));
+}
+
 void impose_wave(Particles& p, const Wave& wave) {
   const RotationCurve curve(p);  // the unperturbed equilibrium
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = std::hypot(p.x[i], p.y[i]), r_new = r + wave.displacement(r);
-    const double c = p.x[i] / r, s = p.y[i] / r, v = curve.at(r_new);
-    p.x[i] = r_new * c;
-    p.y[i] = r_new * s;
-    p.vx[i] = -v * s;
-    p.vy[i] = v * c;
+    const double r = std::hypot(p.x[i], p.y[i]), scale = 1 + wave.displacement(r) / r;
+    p.x[i] *= scale;
+    p.y[i] *= scale;
   }
+  curve.apply(p);
 }
 
 Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,

@@ -145,12 +145,7 @@ void Simulation::initialise() {
   }
   const PlacementReport placed = place_in_equilibrium(disk_);
   Particles& p = particles_;
-  if (smooth)
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double r = std::hypot(p.x[i], p.y[i]), v = smooth->at(r);
-      p.vx[i] = -v * p.y[i] / r;
-      p.vy[i] = v * p.x[i] / r;
-    }
+  if (smooth) smooth->apply(p);
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
   compute_forces();
@@ -202,9 +197,7 @@ PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
       state_.rim_clamped_mass += p.m[i];
       ++state_.rim_clamped_count;
     }
-    const double v = std::sqrt(v2);
-    p.vx[i] = -v * p.y[i] / r;
-    p.vy[i] = v * p.x[i] / r;
+    set_circular_velocity(p, i, std::sqrt(v2));
   }
   return placed;
 }

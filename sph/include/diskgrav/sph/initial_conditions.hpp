@@ -30,12 +30,17 @@ struct PlacementReport {
   double mass_not_placed = 0;    // the disk's mass inside the inner (accretion) radius
 };
 
+// Particle i moves on a circle about the origin: velocity v_phi counter-clockwise, no radial part.
+void set_circular_velocity(Particles& p, std::size_t i, double v_phi);
+
 // v_phi(r) of a disk whose particles sit on rings: each ring's mean v_phi, linear between ring radii
 // (constant beyond the first and last ring).
 class RotationCurve {
  public:
   explicit RotationCurve(const Particles& p);
   double at(double r) const;
+  // Every particle of p moves on its circle with the curve's v_phi at its radius.
+  void apply(Particles& p) const;
 
  private:
   std::vector<double> r_, v_;
