@@ -3,7 +3,8 @@
 One command per chart:
 
   plot_sph.py fig1 OUT RUN...    OUT/fig1.png: log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run
-                                 (like the paper's Fig. 1)
+                                 (like the paper's Fig. 1); the maps are kept in OUT/maps/NAME.npz (label,
+                                 scene hash, commit), and a RUN whose snapshots are gone is drawn from there
   plot_sph.py fig2 OUT RUN...    OUT/fig2.png: azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25;
                                  the paper's Fig. 2), the mean over the noise seeds of each configuration
                                  (scene, grid, particles) with its +-1 standard deviation band;
@@ -23,6 +24,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 FIG1_TIMES = [5.0, 7.5, 8.75, 10.0]
+MAP_PIXELS = 300   # fig1 map cache resolution (a panel of fig1.png is about 300 pixels wide)
 FIG2_TIME = 5.0
 # Growth fit window, fixed before the runs: amplitudes between t = 1 and t = 4 (after the start-up
 # transient, before the rings saturate by t = 5 in the paper).
@@ -132,22 +134,50 @@ def seed_of(series):
     return scene_value(series, "particles.seed")
 
 
-def fig1(out, loaded):
+def fig1_maps(out, d):
+    """The log10 sigma maps of one run at FIG1_TIMES, with its label and provenance, from the run's
+    snapshots, merged into the committed cache OUT/maps/NAME.npz (float16, MAP_PIXELS^2 per time) so the
+    figure can be redrawn when some runs' snapshots are gone (they are not committed). Times the run has
+    no snapshot for are taken from the cache; None when neither has any."""
+    path = os.path.join(out, "maps", os.path.basename(os.path.normpath(d)) + ".npz")
+    maps, meta = {}, None
+    if os.path.exists(path):
+        with np.load(path) as z:
+            meta = json.loads(str(z["meta"]))
+            maps = {t: z[f"t{t:g}"].astype(float) for t in meta["times"]}
+    if os.path.exists(os.path.join(d, "diagnostics.json")):
+        s, snaps = load_run(d)
+        fresh = {t: sigma_map(snaps[round(t, 6)], n=MAP_PIXELS) for t in FIG1_TIMES if round(t, 6) in snaps}
+        if fresh:
+            if meta is not None and meta["scene_sha256"] != hashlib.sha256(s["scene_toml"].encode()).hexdigest():
+                maps = {}  # the cache is of another scene: replaced, not merged
+            maps.update(fresh)
+            meta = {"label": label(s, s["records"][0]["particles"]), "times": sorted(maps),
+                    "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+                    "run_git_commit": s["provenance"].get("git_commit")}
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            np.savez_compressed(path + ".tmp.npz", meta=json.dumps(meta),
+                                **{f"t{t:g}": m.astype(np.float16) for t, m in maps.items()})
+            os.replace(path + ".tmp.npz", path)
+    return (meta, maps) if maps else None
+
+
+def fig1(out, dirs):
+    """One row per run folder, drawn from its snapshots or, where they are gone, the map cache."""
+    rows = [r for r in (fig1_maps(out, d) for d in dirs) if r is not None]
     im = None
-    fig, axes = plt.subplots(len(loaded), 4, figsize=(13, 3.3 * len(loaded)), squeeze=False)
-    for row, (d, s, snaps) in enumerate(loaded):
-        particles = s["records"][0]["particles"]
+    fig, axes = plt.subplots(len(rows), 4, figsize=(13, 3.3 * len(rows)), squeeze=False)
+    for row, (meta, maps) in enumerate(rows):
         for col, t in enumerate(FIG1_TIMES):
             ax = axes[row][col]
             ax.set_xticks([]); ax.set_yticks([])
-            path = snaps.get(round(t, 6))
-            if path is None:
+            if t not in maps:
                 ax.text(0.5, 0.5, f"t = {t}: not reached", ha="center", va="center", transform=ax.transAxes)
                 continue
-            im = ax.imshow(sigma_map(path), origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-2.5, vmax=-0.5,
+            im = ax.imshow(maps[t], origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-2.5, vmax=-0.5,
                            cmap="inferno")
             ax.set_title(f"t = {t}", fontsize=9)
-        axes[row][0].set_ylabel(label(s, particles), fontsize=8)
+        axes[row][0].set_ylabel(meta["label"], fontsize=8)
     if im is not None:
         fig.colorbar(im, ax=axes, shrink=0.6, label="log10 sigma")
     fig.savefig(os.path.join(out, "fig1.png"), dpi=110)
@@ -277,7 +307,10 @@ def main():
         sys.exit("usage: plot_sph.py {fig1|fig2|growth} OUT_DIR RUN_DIR [RUN_DIR ...]")
     out = sys.argv[2]
     os.makedirs(out, exist_ok=True)
-    charts[sys.argv[1]](out, [(d,) + load_run(d) for d in sys.argv[3:]])
+    if sys.argv[1] == "fig1":  # run folders, or names of runs whose maps are cached in OUT/maps
+        fig1(out, sys.argv[3:])
+    else:
+        charts[sys.argv[1]](out, [(d,) + load_run(d) for d in sys.argv[3:]])
 
 
 if __name__ == "__main__":

@@ -39,8 +39,13 @@ def kernel(series):
     return scene_value(series, "gravity.kernel") if series["solver"] == "cartesian" else "-"
 
 
+def mode(series):
+    """The cylinder's solve: "budget" (fixed SOR sweeps per step, warm start) or "tolerance"."""
+    return scene_value(series, "gravity.mode") if series["solver"] == "cylindrical" else "-"
+
+
 def key(series):
-    return (series["solver"], grid_step(series), kernel(series), series["records"][0]["particles"],
+    return (series["solver"], grid_step(series), kernel(series), mode(series), series["records"][0]["particles"],
             scene_value(series, "particles.seed"))
 
 
@@ -114,7 +119,7 @@ def analyse(exe, s, ref):
     rel = None
     if pred > 0 and s2 > 0 and not mixed:
         rel = math.sqrt(s2) / math.sqrt(pred) - 1
-    row = {"solver": s["solver"], "kernel": kernel(s), "h": h, "extent": scene_value(s, "wave.extent"),
+    row = {"solver": s["solver"], "kernel": kernel(s), "mode": mode(s), "h": h, "extent": scene_value(s, "wave.extent"),
            "particles": s["records"][0]["particles"], "wavelength": lam,
            "cells_per_wavelength": cells, "k": k, "F": F, "r0": r0, "sigma": st["sigma"],
            "kappa2": st["kappa2"], "T": st["T"], "gamma": gamma, "fit_window": window, "amplitude_t0": float(a[0]),
@@ -149,9 +154,9 @@ def main():
         measured = "mixed" if row["mixed"] else f"{row['s2_measured']:+.3f}"
         print(f"{s['solver']:11s} h={row['h']:<7g} lambda={row['wavelength']:<5g} cells={row['cells_per_wavelength']:5.1f} "
               f"F={row['F']:.3f} s2 measured {measured}  WKB(F) {wkb['F']:+.3f}  WKB(F=1) {wkb['F=1']:+.3f}", flush=True)
-    rows.sort(key=lambda r: (r["solver"], r["kernel"], -r["cells_per_wavelength"], r["wavelength"], r["particles"], r["extent"]))
+    rows.sort(key=lambda r: (r["solver"], r["kernel"], r["mode"], -r["cells_per_wavelength"], r["wavelength"], r["particles"], r["extent"]))
 
-    lines = ["| grid | kernel | h | particles | lambda | window (lambda) | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
+    lines = ["| grid | kernel / solve | h | particles | lambda | window (lambda) | cells per lambda | F(k) | s WKB, F = 1 | s WKB, F(k) | s measured | "
              "error | within 20 %? |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         check = "-" if r["within_tolerance"] is None else ("yes" if r["within_tolerance"] else "**no**")
@@ -160,7 +165,7 @@ def main():
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.0f} %"
         meas = (f"mixed: falls to {r['minimum']['A_over_A0']:.2f} A(0) by t = {r['minimum']['time']:.1f}, then "
                 f"grows at {r['late_log_slope']:.2f}" if r["mixed"] else f"{r['growth_rate_measured']:+.3f}")
-        lines.append(f"| {r['solver']} | {r['kernel']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | +-{r['extent']:g} | {r['cells_per_wavelength']:.1f} | "
+        lines.append(f"| {r['solver']} | {r['kernel'] if r['solver'] == 'cartesian' else r['mode']} | {r['h']:g} | {r['particles']} | {r['wavelength']:g} | +-{r['extent']:g} | {r['cells_per_wavelength']:.1f} | "
                      f"{r['F']:.3f} | {signed_root(r['s2_wkb']['gamma*T']['F=1']):+.3f} | "
                      f"{r['growth_rate_wkb']:+.3f} | {meas} | {err} | {check} |")
     note = ("s = sqrt(s^2) signed: negative values are -omega, the oscillation frequency of a stable wave. "
@@ -176,7 +181,8 @@ def main():
     n0 = max(set(counts), key=counts.count) if rows else 0
     fig, ax = plt.subplots(1, 4, figsize=(19, 4.2))
     for row, t, a, coef in curves:
-        lab = f"{row['solver'][:4]} {row['kernel']} h={row['h']:g} lambda={row['wavelength']:g} N={row['particles']}"
+        lab = (f"{row['solver'][:4]} {row['kernel'] if row['solver'] == 'cartesian' else row['mode']} h={row['h']:g} "
+               f"lambda={row['wavelength']:g} N={row['particles']}")
         line, = ax[0].plot(t, a / row["amplitude_t0"], label=lab)
         if not row["mixed"]:
             s = math.sqrt(abs(row["s2_measured"]))
@@ -185,7 +191,7 @@ def main():
     ax[0].set_yscale("symlog", linthresh=1); ax[0].set_xlabel("t"); ax[0].set_ylabel("A(t) / A(0)  (dotted: fit)")
     ax[0].axvspan(*rows[0]["fit_window"], color="0.92"); ax[0].legend(fontsize=6)
     # The dispersion relation on the finest Cartesian grid: WKB with F = 1 and with F(k), measured points.
-    main = [r for r in rows if r["particles"] == n0 and r["extent"] == 1]
+    main = [r for r in rows if r["particles"] == n0 and r["extent"] == 1 and r["mode"] != "tolerance"]
     fine = [r for r in main if r["solver"] == "cartesian" and r["kernel"] == "paper"
             and r["h"] == min(x["h"] for x in main if x["solver"] == "cartesian")]
     if fine:
@@ -220,16 +226,24 @@ def main():
     ax[2].axvline(RESOLVED_CELLS, color="0.6", ls=":")
     ax[2].set_xlabel("cells per wavelength"); ax[2].set_ylabel("s (negative: -omega)"); ax[2].legend(fontsize=6)
     ax[2].set_title(f"N = {n0}; dotted: WKB with F = 1", fontsize=9)
-    # Particle number: the fine grid's lambda = 0.5 wave at each count.
-    if fine and any(r["particles"] != n0 for r in rows if r["wavelength"] == 0.5 and r["h"] == fine[0]["h"]):
-        pts = sorted([r for r in rows if r["solver"] == "cartesian" and r["kernel"] == "paper" and r["h"] == fine[0]["h"]
-                      and r["wavelength"] == 0.5 and r["extent"] == 1], key=lambda r: r["particles"])
-        ax[3].semilogx([r["particles"] for r in pts], [np.nan if r["mixed"] else r["growth_rate_measured"] for r in pts],
-                       "ro-", label="SPH, measured")
-        ax[3].semilogx([r["particles"] for r in pts], [r["growth_rate_wkb"] for r in pts], "bs--", mfc="none",
-                       label="WKB with F(k)")
-        ax[3].set_xlabel("particles"); ax[3].set_ylabel("s"); ax[3].legend(fontsize=7)
-        ax[3].set_title(f"lambda = 0.5, Cartesian h = {fine[0]['h']:g}", fontsize=9)
+    # Particle number: each grid's finest lambda = 0.5 wave (paper kernel; the cylinder in budget and in
+    # tolerance mode) at each count.
+    series = {}
+    for r in rows:
+        if r["wavelength"] == 0.5 and r["extent"] == 1 and r["kernel"] in ("paper", "-"):
+            series.setdefault((r["solver"], r["mode"], r["h"]), []).append(r)
+    series = {k: v for k, v in series.items() if k[2] == min(x[2] for x in series if x[0] == k[0])}
+    if any(len({r["particles"] for r in v}) > 1 for v in series.values()):
+        for ((solver, md, h), pts), mark in zip(sorted(series.items()), "os^v"):
+            pts.sort(key=lambda r: r["particles"])
+            name = f"{solver} h={h:g}" + ("" if md == "-" else f" {md}")
+            n = [r["particles"] for r in pts]
+            line, = ax[3].semilogx(n, [np.nan if r["mixed"] else r["growth_rate_measured"] for r in pts], mark + "-",
+                                   label=f"{name}: SPH")
+            ax[3].semilogx(n, [r["growth_rate_wkb"] for r in pts], mark + "--", mfc="none", color=line.get_color(),
+                           label=f"{name}: WKB with F(k)")
+        ax[3].set_xlabel("particles"); ax[3].set_ylabel("s"); ax[3].legend(fontsize=6)
+        ax[3].set_title("lambda = 0.5 against particle number", fontsize=9)
     else:
         ax[3].set_axis_off()
     fig.tight_layout(); fig.savefig(os.path.join(out, "wave.png"), dpi=110)

@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""The hot Maclaurin disk over two outer rotations (issue 4): the runs of scripts/sph-hot-disk.
+
+Per run (one per grid), from diagnostics.json:
+  profile     sigma(r) in 0.1-wide bins over [0.5, 1.6] (area-weighted means of the diagnostics' radial
+              bins), each record against t = 0: the largest relative change |d sigma / sigma| over the
+              bins, per record (the same measure as the CTest HotDisk.*; inside 0.5 the disk drains into
+              the accretion radius, outside 1.6 the free rim spreads); also over the wider [0.3, 1.8]
+  drift       |dL/L| and |dE/E| of the diagnostics (removed amounts included: the accreted and lost
+              particles' angular momentum and energy are in the totals)
+  mass        particles + accreted + lost against the initial mass (exact bookkeeping); accreted and
+              lost mass as fractions of the disk
+  Q           Toomre Q at t = 0 at r = 0.5, 1.0, 1.5 (kappa from the particles' v_phi(r), c^2 = gamma* T)
+
+Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png and copies each run's diagnostics.json to
+OUT/runs/NAME/ (the series the figure is drawn from).
+
+Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
+"""
+import hashlib, json, math, os, shutil, sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_sph import grid_step, local_state, scene_value  # noqa: E402
+from results_io import git_commit, write_atomically  # noqa: E402
+
+BOUND = 0.05                 # "within a few percent": the CTest's bound, over [0.5, 1.6]
+RANGES = {"inner": (0.5, 1.6), "wide": (0.3, 1.8)}
+Q_RADII = (0.5, 1.0, 1.5)
+
+
+def binned(series, rec, lo, hi, width=0.1):
+    """Area-weighted sigma in bins [lo, lo + width), ... up to hi."""
+    r = np.array(series["axes"]["r"])
+    sig = np.array(rec["sigma_r"])
+    edges = np.arange(lo, hi + 1e-9, width)
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (r >= a) & (r < b)
+        out.append(float(np.sum(sig[sel] * r[sel]) / np.sum(r[sel])))
+    return edges, np.array(out)
+
+
+def profile_change(series, rec, lo, hi):
+    _, first = binned(series, series["records"][0], lo, hi)
+    _, now = binned(series, rec, lo, hi)
+    return float(np.max(np.abs(now / first - 1)))
+
+
+def toomre_q(series, c):
+    st = local_state(series, c)
+    c2 = scene_value(series, "disk.gamma") * st["T"]
+    return math.sqrt(max(st["kappa2"], 0.0) * c2) / (math.pi * st["sigma"])
+
+
+def analyse(d):
+    s = json.load(open(os.path.join(d, "diagnostics.json")))
+    recs = s["records"]
+    first, last = recs[0], recs[-1]
+    m0 = first["mass"]["total"]
+    return {
+        "name": os.path.basename(os.path.normpath(d)),
+        "solver": s["solver"],
+        "h": grid_step(s),
+        "particles": first["particles"],
+        "t_end": last["time"],
+        "steps": last["step"],
+        "Q_t0": {str(c): toomre_q(s, c) for c in Q_RADII},
+        "time": [r["time"] for r in recs],
+        "profile_change": {k: [profile_change(s, r, *v) for r in recs] for k, v in RANGES.items()},
+        "dL_over_L": [r["drift"]["angular_momentum"] for r in recs],
+        "dE_over_E": [r["drift"]["energy"] for r in recs],
+        "mass_error": abs(last["mass"]["total"] - m0) / m0,
+        "accreted_fraction": last["mass"]["accreted"] / m0,
+        "lost_fraction": last["mass"]["lost"] / m0,
+        "profiles": {str(t): binned(s, min(recs, key=lambda r: abs(r["time"] - t)), 0.3, 1.8)[1].tolist()
+                     for t in (0.0, 8.0, 16.0, 24.0, 32.0)},
+        "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+        "run_git_commit": s["provenance"].get("git_commit"),
+        "_series": d,
+    }
+
+
+def at(row, key, t):
+    k = min(range(len(row["time"])), key=lambda i: abs(row["time"][i] - t))
+    return row[key]["inner"][k] if key == "profile_change" else row[key][k]
+
+
+def table(rows):
+    lines = ["| grid | h | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+             "at t = 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
+             "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
+        pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" for t in (8, 16, 24, 32))
+        worst = max(r["profile_change"]["inner"])
+        lines.append(f"| {r['solver']} | {r['h']} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
+                     f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
+                     f"(max {100 * worst:.1f} %) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
+                     f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
+    return "\n".join(lines) + "\n"
+
+
+def chart(out, rows):
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
+    mid = 0.5 * (edges[:-1] + edges[1:])
+    for r, style in zip(rows, ("-", "--")):
+        for t, prof in r["profiles"].items():
+            ax[0].plot(mid, prof, style, label=f"{r['solver']} t = {float(t):g}")
+        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, label=f"{r['solver']} [0.5, 1.6]")
+        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["wide"]), style, alpha=0.4,
+                   label=f"{r['solver']} [0.3, 1.8]")
+        ax[2].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, label=f"{r['solver']} |dL/L|")
+        ax[2].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, alpha=0.5, label=f"{r['solver']} |dE/E|")
+    ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) of the hot disk")
+    ax[1].axhline(100 * BOUND, color="k", lw=0.8)
+    ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0")
+    ax[2].set(xlabel="t", title="drift of L and E (removed amounts included)")
+    for a in ax:
+        a.legend(fontsize=6)
+    fig.suptitle(f"hot disk (T0 = 0.15, no rings), {rows[0]['particles']} particles, two outer rotations")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit("usage: plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]")
+    out = sys.argv[1]
+    rows = [analyse(d) for d in sys.argv[2:]]
+    os.makedirs(out, exist_ok=True)
+    chart(out, rows)
+    write_atomically(os.path.join(out, "hot_disk.md"), table(rows))
+    for r in rows:
+        dest = os.path.join(out, "runs", r["name"])
+        os.makedirs(dest, exist_ok=True)
+        shutil.copy(os.path.join(r.pop("_series"), "diagnostics.json"), dest)
+    write_atomically(os.path.join(out, "hot_disk.json"),
+                     json.dumps({"git_commit": git_commit(), "bound": BOUND, "runs": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
