@@ -152,7 +152,8 @@ def fig1_maps(out, d):
             if meta is not None and meta["scene_sha256"] != hashlib.sha256(s["scene_toml"].encode()).hexdigest():
                 maps = {}  # the cache is of another scene: replaced, not merged
             maps.update(fresh)
-            meta = {"label": label(s, s["records"][0]["particles"]), "times": sorted(maps),
+            rings = "" if scene_value(s, "rings.balanced", True) else ", rings unbalanced"
+            meta = {"label": label(s, s["records"][0]["particles"]) + rings, "times": sorted(maps),
                     "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
                     "run_git_commit": s["provenance"].get("git_commit")}
             os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -229,28 +230,48 @@ def fig2(out, loaded):
         cells = " | ".join(f"{m:.4f} +- {e:.4f}" for m, e in zip(c["ring_amplitude_mean"], c["ring_amplitude_std"]))
         tag = "" if c["rings_balanced"] else ", rings unbalanced"
         lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']}{tag} | {len(c['seeds'])} | {cells} |")
-    # Differences from the cylindrical configuration with the most particles, with the standard error
-    # sqrt(s_a^2 / n_a + s_b^2 / n_b) of the difference of two means.
+    # Differences from each cylindrical configuration, with the standard error sqrt(s_a^2 / n_a + s_b^2 / n_b)
+    # of the difference of two means (0 for single runs: the spread is then unknown).
+    def diff(a, c, k):
+        d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
+        e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
+        return d, e
+
+    def seeds(c):
+        return f"{len(c['seeds'])} seed{'s' if len(c['seeds']) > 1 else ''}"
+
+    statements = []
     for bal in (True, False):
         same = [c for c in configs if c["rings_balanced"] == bal]
-        cyl = sorted([c for c in same if c["solver"] == "cylindrical"], key=lambda c: (-len(c["seeds"]), -c["particles"]))
-        if not cyl:
-            continue
-        a = cyl[0]
+        cart = [c for c in same if c["solver"] == "cartesian"]
         tag = "" if bal else ", rings unbalanced"
-        lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']}{tag} minus each "
-                      "configuration (+- the standard error of the difference of the means):", "",
-                  "| configuration | " + " | ".join(f"ring r = {c}" for c in a["ring_centres"]) + " |",
-                  "|---|" + "---|" * len(a["ring_centres"])]
-        for c in same:
-            if c is a:
-                continue
-            cells = []
-            for k in range(len(a["ring_centres"])):
-                d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
-                e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
-                cells.append(f"{d:+.4f} +- {e:.4f}")
-            lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} ({len(c['seeds'])} seed{'s' if len(c['seeds']) > 1 else ''}) | " + " | ".join(cells) + " |")
+        for a in sorted([c for c in same if c["solver"] == "cylindrical"], key=lambda c: c["particles"]):
+            lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']}{tag} minus each "
+                          "Cartesian configuration (+- the standard error of the difference of the means):", "",
+                      "| configuration | " + " | ".join(f"ring r = {c}" for c in a["ring_centres"]) + " |",
+                      "|---|" + "---|" * len(a["ring_centres"])]
+            for c in cart:
+                cells = " | ".join("{:+.4f} +- {:.4f}".format(*diff(a, c, k)) for k in range(len(a["ring_centres"])))
+                lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} ({seeds(c)}) | {cells} |")
+            # The paper's statements: (1) cylinder minus the coarse Cartesian grid at the same N; (2) minus
+            # the halved grid (each N: the same, and the cross counts), as a fraction of (1).
+            coarse = [c for c in cart if c["particles"] == a["particles"] and c["h"] == max(x["h"] for x in cart)]
+            for b in coarse:
+                for c in [c for c in cart if c["h"] < b["h"]]:
+                    row = ["balanced" if bal else "unbalanced", f"{a['particles']} ({seeds(a)})", f"{b['h']}",
+                           f"{c['h']}, N = {c['particles']} ({seeds(c)})"]
+                    for k in (0, 1):
+                        d1, d2 = diff(a, b, k)[0], diff(a, c, k)[0]
+                        row += [f"{d1:+.4f}", f"{d2:+.4f}", f"{d2 / d1:.2f}"]
+                    statements.append("| " + " | ".join(row) + " |")
+    if statements:
+        c0, c1 = configs[0]["ring_centres"][:2]
+        lines += ["", "The paper's two statements: (1) the inner ring grows faster on the cylinder than on the coarse "
+                      "Cartesian grid, the difference at the same particle number N; (2) halving the Cartesian step makes "
+                      "the difference small, the difference to the fine grid (at N and at the cross counts) and its "
+                      "fraction of (1):", "",
+                  f"| rings | cylinder N | coarse h | fine h, N | (1) r = {c0} | (2) r = {c0} | fraction | (1) r = {c1} | "
+                  f"(2) r = {c1} | fraction |", "|---|---|---|---|---|---|---|---|---|---|"] + statements
     open(os.path.join(out, "fig2.md"), "w").write(
         f"Ring amplitude (peak sigma within width / 2 of the centre minus the Maclaurin sigma there) at t = {FIG2_TIME}, "
         "mean +- standard deviation over the noise seeds.\n\n" + "\n".join(lines) + "\n")

@@ -19,6 +19,7 @@ DiskModel DiskModel::from(const Scene& s) {
   d.centres = s.ring_centres;
   d.temperature = s.temperature;
   d.temperature_radius = s.temperature_radius;
+  d.temperature_exponent = s.temperature_exponent;
   return d;
 }
 
@@ -39,8 +40,12 @@ double DiskModel::bump(double r) const {
   return b;
 }
 
+// T = T* (sigma / sigma(r_T))^q. With q = 1 (the paper's) p* ~ sigma^2 and the pressure acceleration
+// (1/sigma) dp*/dr ~ (1 - r/R)^((q - 2) / 2) diverges at the Maclaurin edge, so a hot disk's rim is
+// pressure-dominated (clamped); from q = 2 it stays finite. q = 1 is kept bit for bit.
 double DiskModel::temperature_at(double r) const {
-  return temperature * unperturbed(r) / unperturbed(temperature_radius);
+  const double x = unperturbed(r) / unperturbed(temperature_radius);
+  return temperature * (temperature_exponent == 1 ? x : std::pow(x, temperature_exponent));
 }
 
 Wave Wave::from(const Scene& s) {

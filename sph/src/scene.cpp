@@ -154,6 +154,7 @@ Scene extract(const toml::table& t) {
   s.gamma = r.num("disk.gamma");
   s.temperature = r.num("disk.temperature");
   s.temperature_radius = r.num("disk.temperature_radius");
+  s.temperature_exponent = r.num("disk.temperature_exponent");
   s.ring_amplitude = r.num("rings.amplitude");
   s.ring_width = r.num("rings.width");
   s.ring_centres = r.list("rings.centres");
@@ -206,6 +207,7 @@ Scene extract(const toml::table& t) {
   check_positive("disk.temperature", s.temperature);
   check_positive("disk.temperature_radius", s.temperature_radius);
   require(s.temperature_radius < s.disk_radius, "scene: disk.temperature_radius must lie inside the disk");
+  check_non_negative("disk.temperature_exponent", s.temperature_exponent);
   check_non_negative("rings.amplitude", s.ring_amplitude);
   check_positive("rings.width", s.ring_width);
   for (double c : s.ring_centres)

@@ -143,6 +143,20 @@ TEST(InitialConditions, RimClampAffectsOnlyAThinLayer) {
   EXPECT_LT(residual[residual.size() / 2], 1e-3);
 }
 
+// The hot disk's rim: with T ~ sigma (q = 1) the pressure acceleration diverges at the Maclaurin edge and
+// the outer particles are clamped (pressure wins); with T ~ sigma^2 it stays finite and none are.
+TEST(InitialConditions, TemperatureExponentTwoLeavesTheHotRimInBalance) {
+  auto clamped = [](const std::string& q) {
+    Simulation sim(load_scene(hot_disk, {"particles=3000", "disk.temperature_exponent=" + q}));
+    sim.initialise();
+    return sim.initial_report()["rim_clamped_fraction"].get<double>();
+  };
+  const double q1 = clamped("1"), q2 = clamped("2");
+  std::printf("hot disk, clamped mass fraction: q = 1 %.4f, q = 2 %.4f\n", q1, q2);
+  EXPECT_GT(q1, 0.03);
+  EXPECT_LT(q2, 0.005);
+}
+
 // rings.balanced = false gives the rings the rotation of the disk without them: v_phi^2(r) stays as
 // smooth across a ring as the ringless disk's, while the balanced rings show their own pressure and
 // gravity (a bump of v_phi^2 about a straight line through the ring's neighbourhood).

@@ -67,6 +67,8 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([] { load_scene("", {"particles=many"}); }).find("wrong type"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.mass=-1"}); }).find("disk.mass"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"temperature=-0.1"}); }).find("disk.temperature"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.temperature_exponent=-1"}); }).find("disk.temperature_exponent"),
+            std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.radius=3.99"}); }).find("larger than the gravity grid"),
             std::string::npos);

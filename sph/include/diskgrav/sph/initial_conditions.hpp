@@ -13,7 +13,8 @@
 namespace diskgrav::sph {
 
 struct DiskModel {
-  double mass = 0.5, radius = 2, amplitude = 0, width = 0.1, temperature = 0.01, temperature_radius = 0.1;
+  double mass = 0.5, radius = 2, amplitude = 0, width = 0.1, temperature = 0.01, temperature_radius = 0.1,
+         temperature_exponent = 1;
   std::vector<double> centres;
 
   static DiskModel from(const Scene& s);
@@ -21,7 +22,7 @@ struct DiskModel {
   double unperturbed(double r) const;         // Maclaurin sigma
   double bump(double r) const;                // the sum of the ring bumps
   double sigma(double r) const { return unperturbed(r) + bump(r); }
-  double temperature_at(double r) const;      // T* = p*/sigma, proportional to unperturbed(r)
+  double temperature_at(double r) const;      // T* = p*/sigma, proportional to unperturbed(r)^temperature_exponent
 };
 
 struct PlacementReport {

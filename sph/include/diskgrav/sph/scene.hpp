@@ -11,7 +11,8 @@ namespace diskgrav::sph {
 struct Scene {
   std::string name;
   // [disk]
-  double disk_mass = 0, disk_radius = 0, central_mass = 0, gamma = 0, temperature = 0, temperature_radius = 0;
+  double disk_mass = 0, disk_radius = 0, central_mass = 0, gamma = 0, temperature = 0, temperature_radius = 0,
+         temperature_exponent = 1;
   // [rings]
   double ring_amplitude = 0, ring_width = 0;
   std::vector<double> ring_centres;
