@@ -51,6 +51,20 @@ def profile_change(series, rec, lo, hi):
     return float(np.max(np.abs(now / first - 1)))
 
 
+def front(series, lo=0.3, hi=2.0, level=0.05):
+    """Where a change runs: for each 0.1 bin of [lo, hi), the first record time at which its sigma has
+    changed by more than `level` against t = 0, and the sign of that change (None: never)."""
+    edges, first = binned(series, series["records"][0], lo, hi)
+    out = [None] * len(first)
+    for rec in series["records"]:
+        _, now = binned(series, rec, lo, hi)
+        for i, c in enumerate(now / first - 1):
+            if out[i] is None and abs(c) > level:
+                out[i] = (rec["time"], "+" if c > 0 else "-")
+    return [{"r": round(float(a), 2), "time": None if o is None else o[0], "sign": None if o is None else o[1]}
+            for a, o in zip(edges[:-1], out)]
+
+
 def toomre_q(series, c):
     st = local_state(series, c)
     c2 = scene_value(series, "disk.gamma") * st["T"]
@@ -66,12 +80,14 @@ def analyse(d):
         "name": os.path.basename(os.path.normpath(d)),
         "solver": s["solver"],
         "h": grid_step(s),
+        "temperature_exponent": scene_value(s, "disk.temperature_exponent", 1.0),  # runs before the key: 1
         "particles": first["particles"],
         "t_end": last["time"],
         "steps": last["step"],
         "Q_t0": {str(c): toomre_q(s, c) for c in Q_RADII},
         "time": [r["time"] for r in recs],
         "profile_change": {k: [profile_change(s, r, *v) for r in recs] for k, v in RANGES.items()},
+        "front_5pc": front(s),
         "dL_over_L": [r["drift"]["angular_momentum"] for r in recs],
         "dE_over_E": [r["drift"]["energy"] for r in recs],
         "mass_error": abs(last["mass"]["total"] - m0) / m0,
@@ -91,18 +107,25 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
-             "at t = 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
+    lines = ["| grid | h | T ~ sigma^q, q | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+             "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
-        pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" for t in (8, 16, 24, 32))
+        pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
+                        for t in (2, 4, 8, 16, 24, 32))
         worst = max(r["profile_change"]["inner"])
-        lines.append(f"| {r['solver']} | {r['h']} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
+        lines.append(f"| {r['solver']} | {r['h']} | {r['temperature_exponent']:g} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
+    lines += ["", "First time each 0.1-wide bin's sigma has changed by more than 5 % (sign of the change; bins "
+                  "labelled by their inner edge):", "", "| run | " + " | ".join(f"{b['r']:g}" for b in rows[0]["front_5pc"]) + " |",
+              "|---|" + "---|" * len(rows[0]["front_5pc"])]
+    for r in rows:
+        cells = ["-" if b["time"] is None else f"{b['time']:.1f} ({b['sign']})" for b in r["front_5pc"]]
+        lines.append(f"| {r['name']} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -110,21 +133,21 @@ def chart(out, rows):
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
-    for r, style in zip(rows, ("-", "--")):
+    for r, style in zip(rows, ("-", "--", "-.", ":")):
         for t, prof in r["profiles"].items():
-            ax[0].plot(mid, prof, style, label=f"{r['solver']} t = {float(t):g}")
-        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, label=f"{r['solver']} [0.5, 1.6]")
+            ax[0].plot(mid, prof, style, label=f"{r['name']} t = {float(t):g}")
+        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, label=f"{r['name']} [0.5, 1.6]")
         ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["wide"]), style, alpha=0.4,
-                   label=f"{r['solver']} [0.3, 1.8]")
-        ax[2].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, label=f"{r['solver']} |dL/L|")
-        ax[2].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, alpha=0.5, label=f"{r['solver']} |dE/E|")
+                   label=f"{r['name']} [0.3, 1.8]")
+        ax[2].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, label=f"{r['name']} |dL/L|")
+        ax[2].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, alpha=0.5, label=f"{r['name']} |dE/E|")
     ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) of the hot disk")
     ax[1].axhline(100 * BOUND, color="k", lw=0.8)
     ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0")
     ax[2].set(xlabel="t", title="drift of L and E (removed amounts included)")
     for a in ax:
         a.legend(fontsize=6)
-    fig.suptitle(f"hot disk (T0 = 0.15, no rings), {rows[0]['particles']} particles, two outer rotations")
+    fig.suptitle(f"hot disk (T0 = 0.15, no rings), {rows[0]['particles']} particles, to t = {rows[0]['t_end']:g}")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
     plt.close(fig)
