@@ -166,6 +166,9 @@ def fig1_maps(out, d):
 def fig1(out, dirs):
     """One row per run folder, drawn from its snapshots or, where they are gone, the map cache."""
     rows = [r for r in (fig1_maps(out, d) for d in dirs) if r is not None]
+    if not rows:
+        print("plot_sph fig1: no run has snapshots or cached maps; fig1.png left as it is", file=sys.stderr)
+        return
     im = None
     fig, axes = plt.subplots(len(rows), 4, figsize=(13, 3.3 * len(rows)), squeeze=False)
     for row, (meta, maps) in enumerate(rows):
