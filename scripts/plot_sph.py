@@ -53,6 +53,11 @@ def label(series, particles):
     return f"{series['scene']} ({series['solver']} h={h}, N={particles})"
 
 
+def scene_sha256(series):
+    """The run's provenance hash: SHA-256 of its merged scene TOML."""
+    return hashlib.sha256(series["scene_toml"].encode()).hexdigest()
+
+
 def record_at(series, t):
     best = min(series["records"], key=lambda r: abs(r["time"] - t))
     return best if abs(best["time"] - t) < 1e-6 else None
@@ -149,12 +154,12 @@ def fig1_maps(out, d):
         s, snaps = load_run(d)
         fresh = {t: sigma_map(snaps[round(t, 6)], n=MAP_PIXELS) for t in FIG1_TIMES if round(t, 6) in snaps}
         if fresh:
-            if meta is not None and meta["scene_sha256"] != hashlib.sha256(s["scene_toml"].encode()).hexdigest():
+            if meta is not None and meta["scene_sha256"] != scene_sha256(s):
                 maps = {}  # the cache is of another scene: replaced, not merged
             maps.update(fresh)
             rings = "" if scene_value(s, "rings.balanced", True) else ", rings unbalanced"
             meta = {"label": label(s, s["records"][0]["particles"]) + rings, "times": sorted(maps),
-                    "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+                    "scene_sha256": scene_sha256(s),
                     "run_git_commit": s["provenance"].get("git_commit")}
             os.makedirs(os.path.dirname(path), exist_ok=True)
             np.savez_compressed(path + ".tmp.npz", meta=json.dumps(meta),
@@ -199,7 +204,7 @@ def fig2(out, loaded):
                "r": s["axes"]["r"], "sigma": rec["sigma_r"], "ring_amplitude": rec["ring_amplitude"],
                "ring_centres": s["axes"]["ring_centres"], "clumps": rec["clumps"],
                "rings_balanced": scene_value(s, "rings.balanced", True),  # runs before the key: balanced
-               "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+               "scene_sha256": scene_sha256(s),
                "git_commit": s["provenance"]["git_commit"]}
         runs.append(run)
         groups.setdefault((run["scene"], run["solver"], run["h"], run["particles"], run["rings_balanced"]), []).append(run)

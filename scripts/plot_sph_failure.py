@@ -32,7 +32,7 @@ grid lines).
 
 Usage: /usr/bin/python3 scripts/plot_sph_failure.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import hashlib, json, os, sys
+import json, os, sys
 
 import h5py
 import matplotlib
@@ -42,7 +42,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, load_run, record_at, sigma_map  # noqa: E402
+from plot_sph import grid_step, load_run, record_at, scene_sha256, sigma_map  # noqa: E402
 
 TIMES = [5.0, 7.5, 10.0]
 R_FOURIER = 1.8     # radial bins (and particles) inside this radius enter m4 and pairing
@@ -103,7 +103,7 @@ def analyse(d):
            "jeans_cells_t0": r0["jeans_cells"], "h_sph_median_t0": r0["smoothing_support"]["median"],
            "h_ratio": r0["smoothing_support"]["median"] / cell, "first_clump_time": first,
            "steps": s["records"][-1]["step"], "t_last": s["records"][-1]["time"],
-           "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+           "scene_sha256": scene_sha256(s),
            "git_commit": s["provenance"]["git_commit"], "times": []}
     if 0.0 in snaps:   # the initial ring lattice's level of the snapshot measures
         run["t0"] = snapshot_metrics(snaps[0.0])

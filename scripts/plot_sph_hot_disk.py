@@ -17,7 +17,7 @@ OUT/runs/NAME/ (the series the figure is drawn from).
 
 Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import hashlib, json, math, os, shutil, sys
+import json, math, os, shutil, sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, local_state, scene_value  # noqa: E402
+from plot_sph import grid_step, local_state, scene_sha256, scene_value  # noqa: E402
 from results_io import git_commit, write_atomically  # noqa: E402
 
 BOUND = 0.05                 # "within a few percent": the CTest's bound, over [0.5, 1.6]
@@ -45,24 +45,28 @@ def binned(series, rec, lo, hi, width=0.1):
     return edges, np.array(out)
 
 
-def profile_change(series, rec, lo, hi):
-    _, first = binned(series, series["records"][0], lo, hi)
-    _, now = binned(series, rec, lo, hi)
-    return float(np.max(np.abs(now / first - 1)))
+def relative_change(series, lo, hi):
+    """Bin edges and, per record, each bin's sigma / sigma(t = 0) - 1 (records x bins)."""
+    edges, first = binned(series, series["records"][0], lo, hi)
+    return edges, np.array([binned(series, rec, lo, hi)[1] / first - 1 for rec in series["records"]])
+
+
+def profile_change(series, lo, hi):
+    """Per record, the largest relative change over the bins of [lo, hi)."""
+    return np.max(np.abs(relative_change(series, lo, hi)[1]), axis=1).tolist()
 
 
 def front(series, lo=0.3, hi=2.0, level=0.05):
     """Where a change runs: for each 0.1 bin of [lo, hi), the first record time at which its sigma has
     changed by more than `level` against t = 0, and the sign of that change (None: never)."""
-    edges, first = binned(series, series["records"][0], lo, hi)
-    out = [None] * len(first)
-    for rec in series["records"]:
-        _, now = binned(series, rec, lo, hi)
-        for i, c in enumerate(now / first - 1):
-            if out[i] is None and abs(c) > level:
-                out[i] = (rec["time"], "+" if c > 0 else "-")
-    return [{"r": round(float(a), 2), "time": None if o is None else o[0], "sign": None if o is None else o[1]}
-            for a, o in zip(edges[:-1], out)]
+    edges, change = relative_change(series, lo, hi)
+    out = []
+    for a, col in zip(edges[:-1], change.T):
+        hit = np.flatnonzero(np.abs(col) > level)
+        k = int(hit[0]) if hit.size else None
+        out.append({"r": round(float(a), 2), "time": None if k is None else series["records"][k]["time"],
+                    "sign": None if k is None else ("+" if col[k] > 0 else "-")})
+    return out
 
 
 def toomre_q(series, c):
@@ -86,7 +90,7 @@ def analyse(d):
         "steps": last["step"],
         "Q_t0": {str(c): toomre_q(s, c) for c in Q_RADII},
         "time": [r["time"] for r in recs],
-        "profile_change": {k: [profile_change(s, r, *v) for r in recs] for k, v in RANGES.items()},
+        "profile_change": {k: profile_change(s, *v) for k, v in RANGES.items()},
         "front_5pc": front(s),
         "dL_over_L": [r["drift"]["angular_momentum"] for r in recs],
         "dE_over_E": [r["drift"]["energy"] for r in recs],
@@ -95,7 +99,7 @@ def analyse(d):
         "lost_fraction": last["mass"]["lost"] / m0,
         "profiles": {str(t): binned(s, min(recs, key=lambda r: abs(r["time"] - t)), 0.3, 1.8)[1].tolist()
                      for t in (0.0, 8.0, 16.0, 24.0, 32.0)},
-        "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+        "scene_sha256": scene_sha256(s),
         "run_git_commit": s["provenance"].get("git_commit"),
         "_series": d,
     }

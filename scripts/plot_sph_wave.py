@@ -20,7 +20,7 @@ Writes OUT/wave.json, OUT/wave.md (the table, with the 20 % check where the wave
 wavelength) and OUT/wave.png.
 Usage: /usr/bin/python3 scripts/plot_sph_wave.py DISKGRAV OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import hashlib, json, math, os, sys
+import json, math, os, sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, local_state, scene_value  # noqa: E402
+from plot_sph import grid_step, local_state, scene_sha256, scene_value  # noqa: E402
 from sph_response import response  # noqa: E402
 
 RESOLVED_CELLS = 8   # the issue's "resolved": at least 8 cells per wavelength
@@ -129,7 +129,7 @@ def analyse(exe, s, ref):
            "growth_rate_wkb": signed_root(pred), "relative_error": rel,
            "resolved": cells >= RESOLVED_CELLS,
            "within_tolerance": None if rel is None or cells < RESOLVED_CELLS else abs(rel) <= TOLERANCE,
-           "scene_sha256": hashlib.sha256(s["scene_toml"].encode()).hexdigest(),
+           "scene_sha256": scene_sha256(s),
            "git_commit": s["provenance"]["git_commit"], "t": t.tolist(), "A": a.tolist()}
     return row, t, a, coef
 
