@@ -129,6 +129,9 @@ def analyse(exe, s, ref):
            "growth_rate_wkb": signed_root(pred), "relative_error": rel,
            "resolved": cells >= RESOLVED_CELLS,
            "within_tolerance": None if rel is None or cells < RESOLVED_CELLS else abs(rel) <= TOLERANCE,
+           "sor_sweeps_per_step": s["records"][-1]["gravity"]["iterations_per_step"],
+           "sor_residual_last_step": s["records"][-1]["gravity"]["residual_last_step"],
+           "support_radius_median_t0": ref["records"][0]["smoothing_support"]["median"],
            "scene_sha256": scene_sha256(s),
            "git_commit": s["provenance"]["git_commit"], "t": t.tolist(), "A": a.tolist()}
     return row, t, a, coef
