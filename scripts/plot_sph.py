@@ -2,9 +2,11 @@
 """Figures of the SPH runs (issue 4), read from the HDF5 snapshots and diagnostics.json of each run folder.
 One command per chart:
 
-  plot_sph.py fig1 OUT RUN...    OUT/fig1.png: log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run
-                                 (like the paper's Fig. 1); the maps are kept in OUT/maps/NAME.npz (label,
-                                 scene hash, commit), and a RUN whose snapshots are gone is drawn from there
+  plot_sph.py fig1 PNG RUN...    PNG: log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run (like the
+                                 paper's Fig. 1), and beside it PNG with .md, the table of each panel (clumps,
+                                 strongest azimuthal mode, m = 4, Jeans length in cells); maps and table
+                                 rows are kept in DIR(PNG)/maps/NAME.npz (label, scene hash, commit), and a
+                                 RUN whose snapshots are gone is drawn from there
   plot_sph.py fig2 OUT RUN...    OUT/fig2.png: azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25;
                                  the paper's Fig. 2), the mean over the noise seeds of each configuration
                                  (scene, grid, particles) with its +-1 standard deviation band;
@@ -139,12 +141,27 @@ def seed_of(series):
     return scene_value(series, "particles.seed")
 
 
-def fig1_maps(out, d):
-    """The log10 sigma maps of one run at FIG1_TIMES, with its label and provenance, from the run's
-    snapshots, merged into the committed cache OUT/maps/NAME.npz (float16, MAP_PIXELS^2 per time) so the
-    figure can be redrawn when some runs' snapshots are gone (they are not committed). Times the run has
-    no snapshot for are taken from the cache; None when neither has any."""
-    path = os.path.join(out, "maps", os.path.basename(os.path.normpath(d)) + ".npz")
+def panel_stats(series, t, log_sigma):
+    """The numbers behind one fig1 panel: clumps, the strongest azimuthal mode over r = 0.5..2 (m, its
+    amplitude and radius), the m = 4 amplitude (the Cartesian grid's imprint), the Jeans length in cells
+    (minimum, fraction of particles below 4) and the map's peak log10 sigma."""
+    rec = record_at(series, t)
+    f = np.array(rec["fourier"])
+    r = np.array(series["axes"]["fourier_r"])
+    f[(r < 0.5) | (r > 2.0)] = 0.0
+    b, m = np.unravel_index(int(f.argmax()), f.shape)
+    return {"clumps": rec["clumps"], "mode_m": int(m) + 1, "mode_amplitude": float(f[b, m]), "mode_r": float(r[b]),
+            "m4_amplitude": float(f[:, 3].max()), "jeans_cells_min": rec["jeans_cells"]["min"],
+            "jeans_below_4": rec["jeans_cells"]["fraction_below_4"],
+            "log_sigma_max": float(np.max(log_sigma[np.isfinite(log_sigma)]))}
+
+
+def fig1_maps(cache, d):
+    """The log10 sigma maps of one run at FIG1_TIMES, with its label, provenance and panel_stats, from
+    the run's snapshots, merged into the committed cache CACHE/NAME.npz (float16, MAP_PIXELS^2 per time)
+    so the figure can be redrawn when some runs' snapshots are gone (they are not committed). Times the
+    run has no snapshot for are taken from the cache; None when neither has any."""
+    path = os.path.join(cache, os.path.basename(os.path.normpath(d)) + ".npz")
     maps, meta = {}, None
     if os.path.exists(path):
         with np.load(path) as z:
@@ -155,27 +172,32 @@ def fig1_maps(out, d):
         fresh = {t: sigma_map(snaps[round(t, 6)], n=MAP_PIXELS) for t in FIG1_TIMES if round(t, 6) in snaps}
         if fresh:
             if meta is not None and meta["scene_sha256"] != scene_sha256(s):
-                maps = {}  # the cache is of another scene: replaced, not merged
+                meta, maps = None, {}  # the cache is of another scene: replaced, not merged
             maps.update(fresh)
+            stats = (meta or {}).get("stats", {})
+            stats.update({f"{t:g}": panel_stats(s, t, m) for t, m in fresh.items()})
             rings = "" if scene_value(s, "rings.balanced", True) else ", rings unbalanced"
             meta = {"label": label(s, s["records"][0]["particles"]) + rings, "times": sorted(maps),
-                    "scene_sha256": scene_sha256(s),
+                    "stats": stats, "scene_sha256": scene_sha256(s),
                     "run_git_commit": s["provenance"].get("git_commit")}
-            os.makedirs(os.path.dirname(path), exist_ok=True)
+            os.makedirs(cache, exist_ok=True)
             np.savez_compressed(path + ".tmp.npz", meta=json.dumps(meta),
                                 **{f"t{t:g}": m.astype(np.float16) for t, m in maps.items()})
             os.replace(path + ".tmp.npz", path)
     return (meta, maps) if maps else None
 
 
-def fig1(out, dirs):
-    """One row per run folder, drawn from its snapshots or, where they are gone, the map cache."""
-    rows = [r for r in (fig1_maps(out, d) for d in dirs) if r is not None]
+def fig1(png, dirs):
+    """One row per run folder, drawn from its snapshots or, where they are gone, the map cache; the
+    panels' numbers in the .md beside PNG."""
+    rows = [r for r in (fig1_maps(os.path.join(os.path.dirname(png), "maps"), d) for d in dirs) if r is not None]
     if not rows:
-        print("plot_sph fig1: no run has snapshots or cached maps; fig1.png left as it is", file=sys.stderr)
+        print(f"plot_sph fig1: no run has snapshots or cached maps; {png} left as it is", file=sys.stderr)
         return
     im = None
     fig, axes = plt.subplots(len(rows), 4, figsize=(13, 3.3 * len(rows)), squeeze=False)
+    lines = ["| run | t | clumps | strongest mode m (amplitude, r) | m = 4 amplitude | Jeans length in cells: "
+             "min, fraction < 4 | max log10 sigma |", "|---|---|---|---|---|---|---|"]
     for row, (meta, maps) in enumerate(rows):
         for col, t in enumerate(FIG1_TIMES):
             ax = axes[row][col]
@@ -186,11 +208,17 @@ def fig1(out, dirs):
             im = ax.imshow(maps[t], origin="lower", extent=[-2.3, 2.3, -2.3, 2.3], vmin=-2.5, vmax=-0.5,
                            cmap="inferno")
             ax.set_title(f"t = {t}", fontsize=9)
+            p = meta.get("stats", {}).get(f"{t:g}")
+            if p:
+                lines.append(f"| {meta['label']} | {t:g} | {p['clumps']} | {p['mode_m']} ({p['mode_amplitude']:.3f}, "
+                             f"{p['mode_r']:.2f}) | {p['m4_amplitude']:.3f} | {p['jeans_cells_min']:.2f}, "
+                             f"{p['jeans_below_4']:.3f} | {p['log_sigma_max']:.2f} |")
         axes[row][0].set_ylabel(meta["label"], fontsize=8)
     if im is not None:
         fig.colorbar(im, ax=axes, shrink=0.6, label="log10 sigma")
-    fig.savefig(os.path.join(out, "fig1.png"), dpi=110)
+    fig.savefig(png, dpi=110)
     plt.close(fig)
+    open(os.path.splitext(png)[0] + ".md", "w").write("\n".join(lines) + "\n")
 
 
 def fig2(out, loaded):
@@ -333,10 +361,10 @@ def growth(out, loaded):
 def main():
     charts = {"fig1": fig1, "fig2": fig2, "growth": growth}
     if len(sys.argv) < 4 or sys.argv[1] not in charts:
-        sys.exit("usage: plot_sph.py {fig1|fig2|growth} OUT_DIR RUN_DIR [RUN_DIR ...]")
+        sys.exit("usage: plot_sph.py fig1 PNG RUN_DIR... | {fig2|growth} OUT_DIR RUN_DIR...")
     out = sys.argv[2]
-    os.makedirs(out, exist_ok=True)
-    if sys.argv[1] == "fig1":  # run folders, or names of runs whose maps are cached in OUT/maps
+    os.makedirs(os.path.dirname(out) if sys.argv[1] == "fig1" else out, exist_ok=True)
+    if sys.argv[1] == "fig1":  # run folders, or names of runs whose maps are cached beside the PNG
         fig1(out, sys.argv[3:])
     else:
         charts[sys.argv[1]](out, [(d,) + load_run(d) for d in sys.argv[3:]])

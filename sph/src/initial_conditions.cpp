@@ -20,14 +20,27 @@ DiskModel DiskModel::from(const Scene& s) {
   d.temperature = s.temperature;
   d.temperature_radius = s.temperature_radius;
   d.temperature_exponent = s.temperature_exponent;
+  d.taper_radius = s.accretion_radius;
+  d.taper_width = s.inner_taper;
   return d;
 }
 
 double DiskModel::sigma0() const { return 3 * mass / (2 * std::numbers::pi * radius * radius); }
 
-double DiskModel::unperturbed(double r) const {
+double DiskModel::maclaurin(double r) const {
   const double q = 1 - r * r / (radius * radius);
   return q > 0 ? sigma0() * std::sqrt(q) : 0.0;
+}
+
+// The accretion radius removes whatever crosses it, so a disk that reaches it at full density has no
+// pressure support from inside there and drains into the hole (results/sph/hot-disk/README.md). The
+// taper takes sigma, and with T ~ sigma^q the pressure, to zero there with zero slope; it is 1 beyond
+// r_a + w with a continuous slope (the ring bumps' cos^2 shape, mirrored).
+double DiskModel::taper(double r) const {
+  if (taper_width == 0 || r >= taper_radius + taper_width) return 1.0;
+  if (r <= taper_radius) return 0.0;
+  const double s = std::sin(std::numbers::pi * (r - taper_radius) / (2 * taper_width));
+  return s * s;
 }
 
 double DiskModel::bump(double r) const {
@@ -40,11 +53,12 @@ double DiskModel::bump(double r) const {
   return b;
 }
 
-// T = T* (sigma / sigma(r_T))^q. With q = 1 (the paper's) p* ~ sigma^2 and the pressure acceleration
+// T = T* (sigma / sigma(r_T))^q, sigma(r_T) the Maclaurin value (the taper would make it zero where
+// r_T is the accretion radius). With q = 1 (the paper's) p* ~ sigma^2 and the pressure acceleration
 // (1/sigma) dp*/dr ~ (1 - r/R)^((q - 2) / 2) diverges at the Maclaurin edge, so a hot disk's rim is
 // pressure-dominated (clamped); from q = 2 it stays finite. q = 1 is kept bit for bit.
 double DiskModel::temperature_at(double r) const {
-  const double x = unperturbed(r) / unperturbed(temperature_radius);
+  const double x = unperturbed(r) / maclaurin(temperature_radius);
   return temperature * (temperature_exponent == 1 ? x : std::pow(x, temperature_exponent));
 }
 

@@ -155,6 +155,7 @@ Scene extract(const toml::table& t) {
   s.temperature = r.num("disk.temperature");
   s.temperature_radius = r.num("disk.temperature_radius");
   s.temperature_exponent = r.num("disk.temperature_exponent");
+  s.inner_taper = r.num("disk.inner_taper");
   s.ring_amplitude = r.num("rings.amplitude");
   s.ring_width = r.num("rings.width");
   s.ring_centres = r.list("rings.centres");
@@ -208,6 +209,7 @@ Scene extract(const toml::table& t) {
   check_positive("disk.temperature_radius", s.temperature_radius);
   require(s.temperature_radius < s.disk_radius, "scene: disk.temperature_radius must lie inside the disk");
   check_non_negative("disk.temperature_exponent", s.temperature_exponent);
+  check_non_negative("disk.inner_taper", s.inner_taper);
   check_non_negative("rings.amplitude", s.ring_amplitude);
   check_positive("rings.width", s.ring_width);
   for (double c : s.ring_centres)
@@ -228,7 +230,8 @@ Scene extract(const toml::table& t) {
   check_positive("sph.courant", s.courant);
   check_positive("sph.force_factor", s.force_factor);
   check_positive("sph.accretion_radius", s.accretion_radius);
-  require(s.accretion_radius < s.disk_radius, "scene: sph.accretion_radius must lie inside the disk");
+  require(s.accretion_radius + s.inner_taper < s.disk_radius,
+          "scene: sph.accretion_radius + disk.inner_taper must lie inside the disk");
   require(s.solver == "cartesian" || s.solver == "cylindrical" || s.solver == "none",
           fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", s.solver));
   require(s.threads >= 0, "scene: gravity.threads must not be negative");

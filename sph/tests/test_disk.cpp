@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
+#include "diskgrav/sph/initial_conditions.hpp"
 #include "diskgrav/sph/simulation.hpp"
 
 using namespace diskgrav::sph;
@@ -155,6 +157,40 @@ TEST(InitialConditions, TemperatureExponentTwoLeavesTheHotRimInBalance) {
   std::printf("hot disk, clamped mass fraction: q = 1 %.4f, q = 2 %.4f\n", q1, q2);
   EXPECT_GT(q1, 0.03);
   EXPECT_LT(q2, 0.005);
+}
+
+// disk.inner_taper = w: sigma = Maclaurin * sin^2(pi (r - r_a) / (2 w)) over [r_a, r_a + w], so the
+// profile and, with T ~ sigma^q, the temperature go to zero at the accretion radius with zero slope, the
+// profile joins the Maclaurin disk with a continuous slope, and the particles carry the tapered mass
+// (the ring placement inverts M(r) of the tapered profile).
+TEST(InitialConditions, InnerTaperTakesTheProfileToZeroAtTheHole) {
+  const Scene scene = load_scene(hot_disk, {"disk.inner_taper=0.2", "disk.temperature_exponent=2"});
+  const DiskModel disk = DiskModel::from(scene);
+  const double ra = scene.accretion_radius, w = 0.2, e = 1e-6;
+  EXPECT_EQ(disk.unperturbed(ra), 0.0);
+  EXPECT_EQ(disk.temperature_at(ra), 0.0);
+  EXPECT_LT(disk.unperturbed(ra + e) / disk.maclaurin(ra + e), 1e-10);                      // zero slope at r_a
+  EXPECT_EQ(disk.unperturbed(ra + w + e), disk.maclaurin(ra + w + e));                      // untouched beyond
+  EXPECT_NEAR(disk.unperturbed(ra + w - e), disk.maclaurin(ra + w - e), 1e-10);             // continuous
+  // Slopes just inside and outside the joint (central differences): a kink would differ by about
+  // sigma / w; the curvature over the 2e offset leaves about 1e-3 of it.
+  const double d = 1e-6, j = ra + w;
+  const double slope_in = (disk.unperturbed(j - d) - disk.unperturbed(j - 3 * d)) / (2 * d);
+  const double slope_out = (disk.maclaurin(j + 3 * d) - disk.maclaurin(j + d)) / (2 * d);
+  EXPECT_NEAR(slope_in, slope_out, 1e-2 * std::abs(slope_out));
+  // The disk's mass on [r_a, R] by Simpson's rule against what the placement put on the particles.
+  const int n = 20000;
+  double mass = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double r = ra + (disk.radius - ra) * k / n;
+    mass += (k == 0 || k == n ? 1 : k % 2 ? 4 : 2) * 2 * std::numbers::pi * r * disk.sigma(r);
+  }
+  mass *= (disk.radius - ra) / n / 3;
+  PlacementReport report;
+  place_disk(disk, 3000, ra, scene.eta, 1, report);
+  EXPECT_NEAR(report.mass_placed, mass, 1e-6 * mass);
+  EXPECT_LT(mass, 0.5 - 1e-3);  // the taper removed mass: the test is not of the untapered disk
+  std::printf("inner taper w = 0.2: mass placed %.6f, tapered profile %.6f\n", report.mass_placed, mass);
 }
 
 // rings.balanced = false gives the rings the rotation of the disk without them: v_phi^2(r) stays as

@@ -69,6 +69,8 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([] { load_scene("", {"temperature=-0.1"}); }).find("disk.temperature"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.temperature_exponent=-1"}); }).find("disk.temperature_exponent"),
             std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=-0.1"}); }).find("disk.inner_taper"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=1.9"}); }).find("disk.inner_taper"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.radius=3.99"}); }).find("larger than the gravity grid"),
             std::string::npos);

@@ -1,6 +1,8 @@
 // Initial conditions of the paper's disk (PAPER.md 2-3): a Maclaurin disk sigma0 sqrt(1 - r^2/R^2),
 // M_disk = 2 pi sigma0 R^2 / 3, with additive ring bumps amplitude cos^2(pi (r - r_k) / width) for
-// |r - r_k| < width / 2, and T proportional to the unperturbed sigma, T(r_T) = T0. Equal-mass
+// |r - r_k| < width / 2, and T proportional to the unperturbed sigma, T(r_T) = T0. An optional inner
+// taper sin^2(pi (r - r_a) / (2 w)) over r_a < r < r_a + w (r_a the accretion radius) takes sigma
+// smoothly to zero at the accretion hole, so the inner edge is in pressure balance. Equal-mass
 // particles on rings (one ring per local interparticle spacing, sqrt(m / sigma) apart, each ring's
 // count matching the mass of its annulus) with a random phase per ring from a seeded std::mt19937_64.
 #pragma once
@@ -14,15 +16,17 @@ namespace diskgrav::sph {
 
 struct DiskModel {
   double mass = 0.5, radius = 2, amplitude = 0, width = 0.1, temperature = 0.01, temperature_radius = 0.1,
-         temperature_exponent = 1;
+         temperature_exponent = 1, taper_radius = 0.1, taper_width = 0;
   std::vector<double> centres;
 
   static DiskModel from(const Scene& s);
   double sigma0() const;                      // central density of the unperturbed disk
-  double unperturbed(double r) const;         // Maclaurin sigma
+  double maclaurin(double r) const;           // sigma0 sqrt(1 - r^2/R^2)
+  double taper(double r) const;               // the inner taper's factor (1 with taper_width = 0)
+  double unperturbed(double r) const { return maclaurin(r) * taper(r); }
   double bump(double r) const;                // the sum of the ring bumps
   double sigma(double r) const { return unperturbed(r) + bump(r); }
-  double temperature_at(double r) const;      // T* = p*/sigma, proportional to unperturbed(r)^temperature_exponent
+  double temperature_at(double r) const;      // T* = p*/sigma = T0 (unperturbed(r) / maclaurin(r_T))^temperature_exponent
 };
 
 struct PlacementReport {

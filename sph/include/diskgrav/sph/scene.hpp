@@ -12,7 +12,7 @@ struct Scene {
   std::string name;
   // [disk]
   double disk_mass = 0, disk_radius = 0, central_mass = 0, gamma = 0, temperature = 0, temperature_radius = 0,
-         temperature_exponent = 1;
+         temperature_exponent = 1, inner_taper = 0;
   // [rings]
   double ring_amplitude = 0, ring_width = 0;
   std::vector<double> ring_centres;
