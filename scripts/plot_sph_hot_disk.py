@@ -13,11 +13,11 @@ Per run (one per grid), from diagnostics.json:
   Q           Toomre Q at t = 0 at r = 0.5, 1.0, 1.5 (kappa from the particles' v_phi(r), c^2 = gamma* T)
 
 Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png and copies each run's diagnostics.json to
-OUT/runs/NAME/ (the series the figure is drawn from).
+OUT/runs/NAME/ (the series the figure is drawn from; OUT/runs/* as RUN_DIRs redraws from those).
 
 Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import json, math, os, shutil, sys
+import itertools, json, math, os, shutil, sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -92,6 +92,9 @@ def analyse(d):
         "solver": s["solver"],
         "h": grid_step(s),
         "temperature_exponent": scene_value(s, "disk.temperature_exponent", 1.0),  # runs before the key: 1
+        "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
+        "alpha": scene_value(s, "sph.alpha"),
+        "balsara": scene_value(s, "sph.balsara"),
         "particles": first["particles"],
         "t_end": last["time"],
         "steps": last["step"],
@@ -122,18 +125,20 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | T ~ sigma^q, q | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
                         for t in (2, 4, 8, 16, 24, 32))
         worst = max(r["profile_change"]["inner"])
-        lines.append(f"| {r['solver']} | {r['h']} | {r['temperature_exponent']:g} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
+        passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
+        lines.append(f"| {r['solver']} | {r['h']} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
+                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
-                     f"(max {100 * worst:.1f} %) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
+                     f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
     lines += ["", "| run | clamped mass at t = 0 | c = (gamma* T)^(1/2) at r = 1.5, 1.8 | mass beyond r = 2 at t = 0 / 8 / 16 / 32 | "
                   "abs(dE/E) past run.max_energy_drift at |", "|---|---|---|---|---|"]
@@ -152,24 +157,37 @@ def table(rows):
 
 
 def chart(out, rows):
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    """sigma(r) at t = 0 and the end, the profile change against time, the inward-running 5 % fall
+    (the innermost and outermost bins that have fallen, against time) and the drift of L and E."""
+    fig, ax = plt.subplots(1, 4, figsize=(19, 4.4))
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
-    for r, style in zip(rows, ("-", "--", "-.", ":")):
+    styles = itertools.cycle(("-", "--", "-.", ":"))
+    # Labels: the parts of the run folders' names (grid, N, --set) that are not common to all rows.
+    parts = [r["name"].split("-") for r in rows]
+    common = set.intersection(*(set(p) for p in parts)) if len(rows) > 1 else set()
+    labels = ["-".join(t for t in p if t not in common) or r["name"] for p, r in zip(parts, rows)]
+    for k, (r, name) in enumerate(zip(rows, labels)):
+        colour, style = f"C{k % 10}", next(styles)
         for t, prof in r["profiles"].items():
-            ax[0].plot(mid, prof, style, label=f"{r['name']} t = {float(t):g}")
-        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, label=f"{r['name']} [0.5, 1.6]")
-        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["wide"]), style, alpha=0.4,
-                   label=f"{r['name']} [0.3, 1.8]")
-        ax[2].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, label=f"{r['name']} |dL/L|")
-        ax[2].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, alpha=0.5, label=f"{r['name']} |dE/E|")
-    ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) of the hot disk")
+            if float(t) in (0.0, r["t_end"]) or (float(t) < r["t_end"] and len(rows) <= 3):
+                ax[0].plot(mid, prof, style, color=colour, alpha=1 if float(t) else 0.35)
+        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, color=colour, label=name)
+        fell = [(b["time"], b["r"]) for b in r["front_5pc"] if b["sign"] == "-" and b["r"] <= 1.2 + 1e-9]
+        if fell:
+            t, rb = zip(*sorted(fell))
+            ax[2].plot(t, rb, style, marker="o", ms=3, color=colour)
+        ax[3].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, color=colour)
+        ax[3].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, color=colour, alpha=0.4)
+    ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) at t = 0 (faint) and later")
     ax[1].axhline(100 * BOUND, color="k", lw=0.8)
-    ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0")
-    ax[2].set(xlabel="t", title="drift of L and E (removed amounts included)")
-    for a in ax:
-        a.legend(fontsize=6)
-    fig.suptitle(f"hot disk (T0 = 0.15, no rings), {rows[0]['particles']} particles, to t = {rows[0]['t_end']:g}")
+    ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0, [0.5, 1.6]")
+    ax[2].set(xlabel="first time the bin's sigma fell by 5 %", ylabel="bin (inner edge), r <= 1.2",
+              title="where sigma has fallen by 5 %")
+    ax[3].set(xlabel="t", title="|dL/L| and |dE/E| (faint), removed amounts included")
+    ax[1].legend(fontsize=6)
+    ns = sorted({r["particles"] for r in rows})
+    fig.suptitle(f"hot disk (T0 = 0.15, no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
     plt.close(fig)
@@ -186,7 +204,9 @@ def main():
     for r in rows:
         dest = os.path.join(out, "runs", r["name"])
         os.makedirs(dest, exist_ok=True)
-        shutil.copy(os.path.join(r.pop("_series"), "diagnostics.json"), dest)
+        src = os.path.join(r.pop("_series"), "diagnostics.json")
+        if os.path.abspath(os.path.dirname(src)) != os.path.abspath(dest):  # redrawn from the copies: kept
+            shutil.copy(src, dest)
     write_atomically(os.path.join(out, "hot_disk.json"),
                      json.dumps({"git_commit": git_commit(), "bound": BOUND, "runs": rows}, indent=1))
 

@@ -30,7 +30,8 @@ nlohmann::json read_series(const std::filesystem::path& dir) {
 }
 
 // sigma(r) in 0.1-wide bins over [0.5, 1.6] at the first and last record; the largest relative change.
-// (Inside 0.5 the disk drains into the accretion radius, which has no pressure support; outside 1.6 the
+// (Inside 0.5 the disk drains into the accretion radius, a numerical transport that shrinks with the
+// smoothing length, results/sph/hot-disk/README.md; outside 1.6 the
 // free rim spreads.)
 double profile_change(const nlohmann::json& series) {
   const auto& first = series["records"].front()["sigma_r"];
