@@ -32,10 +32,11 @@ double DiskModel::maclaurin(double r) const {
   return q > 0 ? sigma0() * std::sqrt(q) : 0.0;
 }
 
-// The accretion radius removes whatever crosses it, so a disk that reaches it at full density has no
-// pressure support from inside there and drains into the hole (results/sph/hot-disk/README.md). The
+// A disk that reaches the accretion radius at full density faces the hole with a pressure edge. The
 // taper takes sigma, and with T ~ sigma^q the pressure, to zero there with zero slope; it is 1 beyond
-// r_a + w with a continuous slope (the ring bumps' cos^2 shape, mirrored).
+// r_a + w with a continuous slope (the ring bumps' cos^2 shape, mirrored). It lowers the hot disk's
+// accreted mass but not its inner drain, which shrinks with particle number instead
+// (results/sph/hot-disk/README.md, "What drains the inner disk").
 double DiskModel::taper(double r) const {
   if (taper_width == 0 || r >= taper_radius + taper_width) return 1.0;
   if (r <= taper_radius) return 0.0;

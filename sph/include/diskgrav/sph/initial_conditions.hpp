@@ -2,7 +2,8 @@
 // M_disk = 2 pi sigma0 R^2 / 3, with additive ring bumps amplitude cos^2(pi (r - r_k) / width) for
 // |r - r_k| < width / 2, and T proportional to the unperturbed sigma, T(r_T) = T0. An optional inner
 // taper sin^2(pi (r - r_a) / (2 w)) over r_a < r < r_a + w (r_a the accretion radius) takes sigma
-// smoothly to zero at the accretion hole, so the inner edge is in pressure balance. Equal-mass
+// smoothly to zero at the accretion hole (a study option: it does not stop the hot disk's inner
+// drain, results/sph/hot-disk/README.md). Equal-mass
 // particles on rings (one ring per local interparticle spacing, sqrt(m / sigma) apart, each ring's
 // count matching the mass of its annulus) with a random phase per ring from a seeded std::mt19937_64.
 #pragma once
