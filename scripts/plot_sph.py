@@ -213,7 +213,7 @@ def fig1(png, dirs):
                 lines.append(f"| {meta['label']} | {t:g} | {p['clumps']} | {p['mode_m']} ({p['mode_amplitude']:.3f}, "
                              f"{p['mode_r']:.2f}) | {p['m4_amplitude']:.3f} | {p['jeans_cells_min']:.2f}, "
                              f"{p['jeans_below_4']:.3f} | {p['log_sigma_max']:.2f} |")
-        axes[row][0].set_ylabel(meta["label"], fontsize=8)
+        axes[row][0].set_ylabel(meta["label"].replace(" (", "\n("), fontsize=8)
     if im is not None:
         fig.colorbar(im, ax=axes, shrink=0.6, label="log10 sigma")
     fig.savefig(png, dpi=110)
