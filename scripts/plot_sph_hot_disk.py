@@ -157,8 +157,8 @@ def table(rows):
 
 
 def chart(out, rows):
-    """sigma(r) at t = 0 and the end, the profile change against time, the inward-running 5 % fall
-    (the innermost and outermost bins that have fallen, against time) and the drift of L and E."""
+    """sigma(r) at t = 0 and later, the profile change against time, where sigma has fallen by 5 %
+    (each bin up to r = 1.2 at the first time it has) and the drift of L and E."""
     fig, ax = plt.subplots(1, 4, figsize=(19, 4.4))
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])

@@ -175,9 +175,9 @@ TEST(InitialConditions, InnerTaperTakesTheProfileToZeroAtTheHole) {
   EXPECT_NEAR(disk.unperturbed(ra + w - e), disk.maclaurin(ra + w - e), 1e-10);             // continuous
   // Slopes just inside and outside the joint (central differences): a kink would differ by about
   // sigma / w; the curvature over the 2e offset leaves about 1e-3 of it.
-  const double d = 1e-6, j = ra + w;
-  const double slope_in = (disk.unperturbed(j - d) - disk.unperturbed(j - 3 * d)) / (2 * d);
-  const double slope_out = (disk.maclaurin(j + 3 * d) - disk.maclaurin(j + d)) / (2 * d);
+  const double j = ra + w;
+  const double slope_in = (disk.unperturbed(j - e) - disk.unperturbed(j - 3 * e)) / (2 * e);
+  const double slope_out = (disk.maclaurin(j + 3 * e) - disk.maclaurin(j + e)) / (2 * e);
   EXPECT_NEAR(slope_in, slope_out, 1e-2 * std::abs(slope_out));
   // The disk's mass on [r_a, R] by Simpson's rule against what the placement put on the particles.
   const int n = 20000;
