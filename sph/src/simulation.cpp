@@ -308,6 +308,10 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   // touched, so restarts stay exact).
   const double every = scene_.diagnostics_every;
   double next_record = every > 0 ? (std::floor(state_.time / every + 1e-9) + 1) * every : INFINITY;
+  // One test for "t has reached a record time", used both to write the record and to move past it:
+  // t summed from equal steps lands a rounding error short of a multiple of `every` (t = 2.4999...
+  // from dt = 0.002), and a stricter test for the write skipped every record from then on.
+  const auto reached = [&](double when) { return state_.time >= when - 1e-12 * when; };
   RunStatus status = RunStatus::finished;
   message_.clear();
   while (state_.output < static_cast<std::int64_t>(times_.size())) {
@@ -333,10 +337,10 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
       state_.time = target;
       ++state_.output;
       write_output(out, fmt::format("snapshot_{:04d}.h5", state_.output));
-    } else if (state_.time >= next_record) {
+    } else if (reached(next_record)) {
       write_output(out, "");
     }
-    while (state_.time >= next_record - 1e-12 * next_record) next_record += every;
+    while (reached(next_record)) next_record += every;
     if ((land || state_.step % 50 == 0) && !scene_.ignore_drift) {
       const double de = drift_energy(), dl = drift_lz();
       if (de > scene_.max_energy_drift || dl > scene_.max_angmom_drift) {

@@ -121,6 +121,23 @@ TEST(HotDisk, CylindricalKeepsProfileAndAngularMomentum) {
 // Diagnostics-only records in between must not touch the state.
 TEST(Restart, CartesianContinuesBitForBit) { restart_is_exact({"diagnostics.every=0.03"}, "cartesian"); }
 
+// Steps of exactly run.dt_max = 0.005 sum to a rounding error short of 0.05, 0.06 and 0.07 (at steps
+// 10, 12 and 14); each multiple of diagnostics.every still gets its record, and none twice.
+TEST(Diagnostics, EveryMultipleOfTheIntervalGetsARecord) {
+  const auto dir = temp_dir("every");
+  Simulation sim(load_scene(hot_disk, {"particles=1500", "t_end=0.1", "run.outputs=[]", "run.dt_max=0.005",
+                                       "diagnostics.every=0.01"}));
+  sim.initialise();
+  ASSERT_EQ(sim.run(dir, false), RunStatus::finished) << sim.message();
+  const nlohmann::json s = read_series(dir);
+  ASSERT_EQ(s["records"].back()["step"].get<int>(), 20) << "the steps must all be dt_max for this test";
+  std::vector<double> times;
+  for (const auto& r : s["records"]) times.push_back(r["time"]);
+  ASSERT_EQ(times.size(), 11u);
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 0.01 * k, 1e-12) << "record " << k;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
   restart_is_exact({"gravity.solver=cylindrical", "gravity.budget=1"}, "cylindrical");
 }
