@@ -69,6 +69,18 @@ def front(series, lo=0.3, hi=2.0, level=0.05):
     return out
 
 
+def orbital_period(series, lo=0.3, hi=2.0, width=0.1):
+    """2 pi r / v_phi at t = 0 in each 0.1 bin of [lo, hi) (the front table's bins): the mean over the
+    diagnostics' radial bins that hold particles (v_phi > 0)."""
+    r = np.array(series["axes"]["r"])
+    vphi = np.array(series["records"][0]["vphi_r"])
+    out = []
+    for a in np.arange(lo, hi - 1e-9, width):
+        sel = (r >= a) & (r < a + width) & (vphi > 0)
+        out.append(float(np.mean(2 * math.pi * r[sel] / vphi[sel])) if sel.any() else None)
+    return out
+
+
 def mass_beyond(series, rec, r0):
     """Particle mass outside radius r0 from the record's azimuthally averaged sigma(r)."""
     r = np.array(series["axes"]["r"])
@@ -95,6 +107,9 @@ def analyse(d):
         "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
+        "central_mass": scene_value(s, "disk.central_mass"),
+        "eta": scene_value(s, "sph.eta"),
+        "dt_max": scene_value(s, "run.dt_max"),
         "particles": first["particles"],
         "t_end": last["time"],
         "steps": last["step"],
@@ -102,6 +117,7 @@ def analyse(d):
         "time": [r["time"] for r in recs],
         "profile_change": {k: profile_change(s, *v) for k, v in RANGES.items()},
         "front_5pc": front(s),
+        "orbital_period": orbital_period(s),
         "dL_over_L": [r["drift"]["angular_momentum"] for r in recs],
         "dE_over_E": [r["drift"]["energy"] for r in recs],
         "mass_error": abs(last["mass"]["total"] - m0) / m0,
@@ -125,18 +141,18 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
                         for t in (2, 4, 8, 16, 24, 32))
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
-        lines.append(f"| {r['solver']} | {r['h']} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
-                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
+        lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
+                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
@@ -153,6 +169,8 @@ def table(rows):
     for r in rows:
         cells = ["-" if b["time"] is None else f"{b['time']:.1f} ({b['sign']})" for b in r["front_5pc"]]
         lines.append(f"| {r['name']} | " + " | ".join(cells) + " |")
+    lines.append(f"| orbital period 2 pi r / v_phi at the bin centre, t = 0, {rows[0]['name']} | " +
+                 " | ".join("-" if p is None else f"{p:.1f}" for p in rows[0]["orbital_period"]) + " |")
     return "\n".join(lines) + "\n"
 
 
