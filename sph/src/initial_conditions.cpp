@@ -57,7 +57,9 @@ double DiskModel::bump(double r) const {
 // T = T* (sigma / sigma(r_T))^q, sigma(r_T) the Maclaurin value (the taper would make it zero where
 // r_T is the accretion radius). With q = 1 (the paper's) p* ~ sigma^2 and the pressure acceleration
 // (1/sigma) dp*/dr ~ (1 - r/R)^((q - 2) / 2) diverges at the Maclaurin edge, so a hot disk's rim is
-// pressure-dominated (clamped); from q = 2 it stays finite. q = 1 is kept bit for bit.
+// pressure-dominated (clamped); from q = 2 it stays finite. q = 1 skips the pow() but is not bit for
+// bit the code before the key, which computed T* sigma / sigma(r_T): the entropies differ in the last
+// bit, and the runs of 1970e836 and 6681515 part from later ones by ~1e-6 in the ring amplitudes at t = 5.
 double DiskModel::temperature_at(double r) const {
   const double x = unperturbed(r) / maclaurin(temperature_radius);
   return temperature * (temperature_exponent == 1 ? x : std::pow(x, temperature_exponent));
