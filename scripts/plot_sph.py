@@ -25,6 +25,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_io import write_atomically  # noqa: E402
+
 FIG1_TIMES = [5.0, 7.5, 8.75, 10.0]
 MAP_PIXELS = 300   # fig1 map cache resolution (a panel of fig1.png is about 300 pixels wide)
 FIG2_TIME = 5.0
@@ -218,7 +221,13 @@ def fig1(png, dirs):
         fig.colorbar(im, ax=axes, shrink=0.6, label="log10 sigma")
     fig.savefig(png, dpi=110)
     plt.close(fig)
-    open(os.path.splitext(png)[0] + ".md", "w").write("\n".join(lines) + "\n")
+    write_atomically(os.path.splitext(png)[0] + ".md", "\n".join(lines) + "\n")
+
+
+def spread(e, *configs):
+    """" +- e" (a standard deviation or standard error, two significant digits) for the tables; nothing
+    where a configuration is a single run, whose spread over seeds is unknown."""
+    return "" if any(len(c["seeds"]) < 2 for c in configs) else f" +- {e:.1e}"
 
 
 def fig2(out, loaded):
@@ -258,16 +267,16 @@ def fig2(out, loaded):
     plt.xlim(0, 2); plt.ylim(0, 0.25); plt.xlabel("r"); plt.ylabel("sigma"); plt.legend(fontsize=7)
     plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME} (band: +-1 std over seeds)", fontsize=9)
     plt.tight_layout(); plt.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close()
-    json.dump({"time": FIG2_TIME, "runs": runs, "configurations": configs}, open(os.path.join(out, "fig2.json"), "w"),
-              indent=1)
+    write_atomically(os.path.join(out, "fig2.json"),
+                     json.dumps({"time": FIG2_TIME, "runs": runs, "configurations": configs}, indent=1))
     lines = ["| configuration | seeds | " + " | ".join(f"ring r = {c}" for c in configs[0]["ring_centres"]) + " |",
              "|---|---|" + "---|" * len(configs[0]["ring_centres"])] if configs else []
     for c in configs:
-        cells = " | ".join(f"{m:.4f} +- {e:.4f}" for m, e in zip(c["ring_amplitude_mean"], c["ring_amplitude_std"]))
+        cells = " | ".join(f"{m:.4f}{spread(e, c)}" for m, e in zip(c["ring_amplitude_mean"], c["ring_amplitude_std"]))
         tag = "" if c["rings_balanced"] else ", rings unbalanced"
         lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']}{tag} | {len(c['seeds'])} | {cells} |")
     # Differences from each cylindrical configuration, with the standard error sqrt(s_a^2 / n_a + s_b^2 / n_b)
-    # of the difference of two means (0 for single runs: the spread is then unknown).
+    # of the difference of two means ("-" where a side is a single run: its spread is unknown).
     def diff(a, c, k):
         d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
         e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
@@ -283,11 +292,12 @@ def fig2(out, loaded):
         tag = "" if bal else ", rings unbalanced"
         for a in sorted([c for c in same if c["solver"] == "cylindrical"], key=lambda c: c["particles"]):
             lines += ["", f"Difference of the ring amplitude, cylindrical h = {a['h']} N = {a['particles']}{tag} minus each "
-                          "Cartesian configuration (+- the standard error of the difference of the means):", "",
+                          "Cartesian configuration (+- the standard error of the difference of the means, where both have seeds):", "",
                       "| configuration | " + " | ".join(f"ring r = {c}" for c in a["ring_centres"]) + " |",
                       "|---|" + "---|" * len(a["ring_centres"])]
             for c in cart:
-                cells = " | ".join("{:+.4f} +- {:.4f}".format(*diff(a, c, k)) for k in range(len(a["ring_centres"])))
+                cells = " | ".join(f"{d:+.4f}{spread(e, a, c)}"
+                                   for d, e in (diff(a, c, k) for k in range(len(a["ring_centres"]))))
                 lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']} ({seeds(c)}) | {cells} |")
             # The paper's statements: (1) cylinder minus the coarse Cartesian grid at the same N; (2) minus
             # the halved grid (each N: the same, and the cross counts), as a fraction of (1).
@@ -308,9 +318,9 @@ def fig2(out, loaded):
                       "fraction of (1):", "",
                   f"| rings | cylinder N | coarse h | fine h, N | (1) r = {c0} | (2) r = {c0} | fraction | (1) r = {c1} | "
                   f"(2) r = {c1} | fraction |", "|---|---|---|---|---|---|---|---|---|---|"] + statements
-    open(os.path.join(out, "fig2.md"), "w").write(
+    write_atomically(os.path.join(out, "fig2.md"),
         f"Ring amplitude (peak sigma within width / 2 of the centre minus the Maclaurin sigma there) at t = {FIG2_TIME}, "
-        "mean +- standard deviation over the noise seeds.\n\n" + "\n".join(lines) + "\n")
+        "mean +- standard deviation over the noise seeds (none shown for a single run).\n\n" + "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
@@ -353,8 +363,8 @@ def growth(out, loaded):
     plt.axvspan(*FIT_WINDOW, color="0.9")
     plt.xlabel("t"); plt.ylabel("ring amplitude (sigma peak - Maclaurin)"); plt.legend(fontsize=5)
     plt.tight_layout(); plt.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close()
-    json.dump(result, open(os.path.join(out, "growth.json"), "w"), indent=1)
-    open(os.path.join(out, "growth.md"), "w").write("\n".join(lines) + "\n")
+    write_atomically(os.path.join(out, "growth.json"), json.dumps(result, indent=1))
+    write_atomically(os.path.join(out, "growth.md"), "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
