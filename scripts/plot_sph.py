@@ -276,7 +276,7 @@ def fig2(out, loaded):
         tag = "" if c["rings_balanced"] else ", rings unbalanced"
         lines.append(f"| {c['solver']} h = {c['h']}, N = {c['particles']}{tag} | {len(c['seeds'])} | {cells} |")
     # Differences from each cylindrical configuration, with the standard error sqrt(s_a^2 / n_a + s_b^2 / n_b)
-    # of the difference of two means ("-" where a side is a single run: its spread is unknown).
+    # of the difference of two means (not shown where a side is a single run: its spread is unknown).
     def diff(a, c, k):
         d = a["ring_amplitude_mean"][k] - c["ring_amplitude_mean"][k]
         e = math.sqrt(a["ring_amplitude_std"][k] ** 2 / len(a["seeds"]) + c["ring_amplitude_std"][k] ** 2 / len(c["seeds"]))
