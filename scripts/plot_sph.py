@@ -24,9 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from results_io import write_atomically  # noqa: E402
+from results_io import write_atomically
 
 FIG1_TIMES = [5.0, 7.5, 8.75, 10.0]
 MAP_PIXELS = 300   # fig1 map cache resolution (a panel of fig1.png is about 300 pixels wide)
