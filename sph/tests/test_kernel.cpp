@@ -2,6 +2,7 @@
 // sigma and Omega of a uniform lattice, and the cell list against a brute-force search.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -90,5 +91,49 @@ TEST(CellList, QueryEqualsBruteForce) {
       }
       ASSERT_EQ(got, want) << "particle " << i << " symmetric " << symmetric;
     }
+  }
+}
+
+// A disk with a few particles thrown far out with wide h (the hot disk's escaped rim): symmetric
+// queries must still find every j with |r_ij| < h_j, in the order of the cells' indices (then of the
+// particles' indices within a cell), which the bit-reproducible sums rely on, while the box they
+// search cell by cell reaches no further than the disk's own h.
+TEST(CellList, WideCellsListedApartKeepTheNeighboursAndTheirOrder) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1), hu(0.02, 0.04);
+  std::vector<double> x, y, h;
+  while (x.size() < 4000) {
+    const double a = u(rng), b = u(rng);
+    if (a * a + b * b > 1) continue;
+    x.push_back(a);
+    y.push_back(b);
+    h.push_back(hu(rng));
+  }
+  for (int k = 0; k < 6; ++k) {  // escaped: at r = 1.5-3, h up to 2.5, reaching well into the disk
+    const double phi = 1.1 * k, r = 1.5 + 0.3 * k;
+    x.push_back(r * std::cos(phi));
+    y.push_back(r * std::sin(phi));
+    h.push_back(1.0 + 0.3 * k);
+  }
+  const std::size_t n = x.size();
+  CellList cells;
+  cells.build(x, y, h, 0.03);
+  ASSERT_LT(cells.symmetric_reach(), 0.05);
+  const double x0 = *std::min_element(x.begin(), x.end()), y0 = *std::min_element(y.begin(), y.end());
+  const int nx = static_cast<int>((*std::max_element(x.begin(), x.end()) - x0) / cells.cell()) + 1;
+  const auto cell_of = [&](std::size_t j) {
+    return static_cast<long>((y[j] - y0) / cells.cell()) * nx + static_cast<long>((x[j] - x0) / cells.cell());
+  };
+  std::vector<std::size_t> got;
+  for (std::size_t i = 0; i < n; i += (i < 3990 ? 13 : 1)) {
+    got.clear();
+    cells.query(x[i], y[i], h[i], true, got);
+    std::vector<std::size_t> want;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d2 = (x[i] - x[j]) * (x[i] - x[j]) + (y[i] - y[j]) * (y[i] - y[j]);
+      if (d2 < h[i] * h[i] || d2 < h[j] * h[j]) want.push_back(j);
+    }
+    std::stable_sort(want.begin(), want.end(), [&](std::size_t a, std::size_t b) { return cell_of(a) < cell_of(b); });
+    ASSERT_EQ(got, want) << "particle " << i;
   }
 }

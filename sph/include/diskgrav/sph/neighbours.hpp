@@ -20,14 +20,25 @@ class CellList {
   void query(double xi, double yi, double radius, bool symmetric, std::vector<std::size_t>& out) const;
 
   double cell() const { return cell_; }
+  // How far a symmetric query searches cell by cell: the largest h outside the cells listed apart.
+  double symmetric_reach() const { return h_box_; }
 
  private:
+  // Symmetric queries must visit every cell whose largest h reaches the point. A box as wide as the
+  // largest h anywhere costs (2 h_max / cell)^2 cells per query, and a few particles thrown out to a
+  // sparse rim (h twenty times the median) make that hundreds of times the usual box. So the widest
+  // cells are listed apart and tested one by one, and the box reaches only h_box_; build() picks the
+  // split that minimises box cells + listed cells. Both are visited in cell-index order, which keeps
+  // every query's neighbour order that of a box over all cells.
+  void list_wide_cells();
+
   std::span<const double> x_, y_, h_;
   double cell_ = 1, x0_ = 0, y0_ = 0;
   int nx_ = 0, ny_ = 0;
   std::vector<std::size_t> start_, order_;  // cell c holds order_[start_[c] .. start_[c+1])
   std::vector<double> hmax_;                // the largest h in each cell
-  double hmax_all_ = 0;
+  std::vector<std::size_t> wide_;           // cells listed apart, by index
+  double h_box_ = 0;                        // the largest h of any cell not listed
 };
 
 }  // namespace diskgrav::sph
