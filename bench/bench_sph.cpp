@@ -1,12 +1,18 @@
 // SPH step cost: one KDK step (density, forces, deposit + solve + interpolate, removal) of the paper's
 // disk on each grid, reported as particle updates per second; and the hydro part alone (density +
 // forces), so the gravity share follows from the ratio in the same run. Particle counts 20 000 and
-// 160 000 by default (BM_.*/640000 with --benchmark_filter for the big scene).
+// 160 000 by default (BM_.*/640000 with --benchmark_filter for the big scene). And the force loop's
+// symmetric neighbour query on a disk with a few particles thrown out to a sparse rim, h ~ 1 (the hot
+// disk after t = 8), against the same disk without them.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
+#include "diskgrav/sph/neighbours.hpp"
 #include "diskgrav/sph/simulation.hpp"
 
 namespace {
@@ -42,8 +48,41 @@ void BM_SphHydroOnly(benchmark::State& state) {
       benchmark::Counter(double(p.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// 100 000 particles uniform in the unit disk with h = 0.02-0.04 (cell = 0.03), and state.range(0)
+// more at r = 1.5-2.5 with h = 0.8-1.2; every particle queries once per iteration.
+void BM_CellListSymmetricQuery(benchmark::State& state) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), hu(0.02, 0.04);
+  std::vector<double> x, y, h;
+  while (x.size() < 100000) {
+    const double a = u(rng), b = u(rng);
+    if (a * a + b * b > 1) continue;
+    x.push_back(a);
+    y.push_back(b);
+    h.push_back(hu(rng));
+  }
+  for (long k = 0; k < state.range(0); ++k) {
+    const double phi = 2.4 * k, r = 2 + 0.5 * u(rng);
+    x.push_back(r * std::cos(phi));
+    y.push_back(r * std::sin(phi));
+    h.push_back(1 + 0.2 * u(rng));
+  }
+  CellList cells;
+  cells.build(x, y, h, 0.03);
+  std::vector<std::size_t> nb;
+  for (auto _ : state)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      nb.clear();
+      cells.query(x[i], y[i], h[i], true, nb);
+      benchmark::DoNotOptimize(nb.data());
+    }
+  state.counters["queries_per_second"] =
+      benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
+BENCHMARK(BM_CellListSymmetricQuery)->Arg(0)->Arg(32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphStepCartesian)->Arg(20000)->Arg(160000)->Arg(640000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphStepCylindrical)->Arg(20000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphHydroOnly)->Arg(20000)->Arg(160000)->Arg(640000)->Unit(benchmark::kMillisecond);
