@@ -287,6 +287,13 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
     if (old.is_object() && old.contains("records"))
       for (const auto& r : old["records"])
         if (r.value("step", std::int64_t{-1}) <= state_.step) kept.push_back(r);
+    // and its t = 0 block (rings, particles, clamped fraction), which a snapshot does not hold all of,
+    // with the restart's own keys (restarted_from_time) added.
+    if (old.is_object() && old.contains("initial") && old["initial"].is_object()) {
+      nlohmann::json first = old["initial"];
+      first.update(initial_);
+      initial_ = std::move(first);
+    }
   }
   series_ = {{"scene", scene_.name},
              {"scene_toml", scene_.text},

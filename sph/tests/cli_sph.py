@@ -2,7 +2,7 @@
 """`diskgrav sph` end to end: bad input gives one line on stderr, exit 2 and no output folder; a small
 run writes readable snapshots and a diagnostics series; a restart continues it; Ctrl-C leaves every
 snapshot complete.  Usage: cli_sph.py DISKGRAV SCENES_DIR"""
-import json, os, signal, subprocess, sys, tempfile, time
+import json, os, shutil, signal, subprocess, sys, tempfile, time
 import h5py
 
 exe, scenes = sys.argv[1], sys.argv[2]
@@ -63,6 +63,17 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0, f"restart: exit {r.returncode}: {r.stderr}")
     with h5py.File(os.path.join(out, "snapshot_0002.h5")) as a, h5py.File(os.path.join(out2, "snapshot_0002.h5")) as b:
         check((a["x"][:] == b["x"][:]).all() and (a["vy"][:] == b["vy"][:]).all(), "restart is bit-exact")
+
+    # Restart in place (a copy of the run, no --out): the series keeps its records and its t = 0 block.
+    out5 = os.path.join(tmp, "in-place")
+    shutil.copytree(out, out5)
+    r = run(["--restart", os.path.join(out5, "snapshot_0001.h5"), "--quiet"])
+    check(r.returncode == 0, f"restart in place: exit {r.returncode}: {r.stderr}")
+    again = json.load(open(os.path.join(out5, "diagnostics.json")))
+    check([r["time"] for r in again["records"]] == [0, 0.03, 0.06], "record times after a restart in place")
+    check(again["initial"].get("restarted_from_time") == 0.03, "restart time in the t = 0 block")
+    for k in ("particles", "rings", "rim_clamped_fraction", "mass_on_particles"):
+        check(again["initial"].get(k) == series["initial"][k], f"t = 0 block kept across a restart: {k}")
 
     # A drift past its bound stops the run with exit 4 and a message naming the drift.
     out4 = os.path.join(tmp, "drift")
