@@ -168,6 +168,7 @@ Scene extract(const toml::table& t) {
   s.wave_fit_end = r.num("wave.fit_end");
   s.particles = r.integer("particles.count");
   s.seed = r.integer("particles.seed");
+  s.glass_steps = r.integer("particles.glass_steps");
   s.eta = r.num("sph.eta");
   s.alpha = r.num("sph.alpha");
   s.balsara = r.flag("sph.balsara");
@@ -225,6 +226,11 @@ Scene extract(const toml::table& t) {
   require(s.wave_fit_end > s.wave_fit_start, "scene: wave.fit_end must be later than wave.fit_start");
   require(s.particles > 0 && s.particles <= 100'000'000,
           fmt::format("scene: particles.count = {} must be 1 .. 1e8", s.particles));
+  require(s.glass_steps >= 0, "scene: particles.glass_steps must not be negative");
+  // The unbalanced rings and the wave take v_phi from a rotation curve per particle ring, which a
+  // glass does not have.
+  require(s.glass_steps == 0 || ((s.rings_balanced || s.ring_amplitude == 0) && s.wave_amplitude == 0),
+          "scene: particles.glass_steps > 0 needs rings.balanced = true and wave.amplitude = 0");
   check_positive("sph.eta", s.eta);
   check_non_negative("sph.alpha", s.alpha);
   check_positive("sph.courant", s.courant);

@@ -168,6 +168,10 @@ void Simulation::initialise() {
               {"rim_clamped_mass", clamped},
               {"rim_clamped_count", clamped_count},
               {"rim_clamped_fraction", clamped / placed.mass_placed}};
+  if (glass_.steps > 0)
+    initial_["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
+                         {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},
+                         {"sigma_rms_glass", glass_.rms_glass}};
 }
 
 PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
@@ -175,6 +179,9 @@ PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
   particles_ = place_disk(disk, static_cast<std::size_t>(scene_.particles), scene_.accretion_radius, scene_.eta,
                           static_cast<unsigned long long>(scene_.seed), placed);
   Particles& p = particles_;
+  if (scene_.glass_steps > 0)  // its own random stream, so the ring phases stay those of the seed
+    glass_ = relax_to_glass(p, disk, scene_.accretion_radius, hydro_.params(), scene_.glass_steps,
+                            static_cast<unsigned long long>(scene_.seed) ^ 0x9e3779b97f4a7c15ULL);
   remove_particles();  // a ring at the very edge of a grid's kept region
   // Entropy from T(r) of the unperturbed profile and the particle's own SPH sigma: p* = T sigma.
   hydro_.density(p);

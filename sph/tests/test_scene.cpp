@@ -72,6 +72,11 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=-0.1"}); }).find("disk.inner_taper"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=1.9"}); }).find("disk.inner_taper"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"glass_steps=-1"}); }).find("particles.glass_steps"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"glass_steps=10", "rings.balanced=false"}); }).find("rings.balanced"),
+            std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"glass_steps=10", "wave.amplitude=0.01"}); }).find("wave.amplitude"),
+            std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.radius=3.99"}); }).find("larger than the gravity grid"),
             std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"gravity.solver=spectral"}); }).find("gravity.solver"), std::string::npos);

@@ -20,7 +20,7 @@ struct Scene {
   // [wave]
   double wave_amplitude = 0, wave_length = 0, wave_centre = 0, wave_extent = 0, wave_fit_start = 0, wave_fit_end = 0;
   // [particles]
-  std::int64_t particles = 0, seed = 0;
+  std::int64_t particles = 0, seed = 0, glass_steps = 0;
   // [sph]
   double eta = 0, alpha = 0, courant = 0, force_factor = 0, accretion_radius = 0;
   bool balsara = true;

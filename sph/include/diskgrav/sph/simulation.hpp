@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "diskgrav/sph/diagnostics.hpp"
+#include "diskgrav/sph/glass.hpp"
 #include "diskgrav/sph/gravity_coupling.hpp"
 #include "diskgrav/sph/hydro.hpp"
 #include "diskgrav/sph/integrator.hpp"
@@ -56,7 +57,7 @@ class Simulation {
 
  private:
   void compute_forces();
-  // Places `disk` on particles_, sets entropies and the velocities of rotational equilibrium with the
+  // Places `disk` on particles_ (relaxed to a glass if the scene asks), sets entropies and the velocities of rotational equilibrium with the
   // code's own forces (v_phi^2 clamped at 0 where pressure wins, tallied in state_).
   PlacementReport place_in_equilibrium(const DiskModel& disk);
   void remove_particles();
@@ -73,6 +74,7 @@ class Simulation {
   Diagnostics diagnostics_;
   Particles particles_;
   RunState state_;
+  GlassReport glass_;  // of the last placement (steps = 0: the ring lattice)
   nlohmann::json initial_, series_;
   std::vector<double> times_;
   long last_iterations_ = 0;
