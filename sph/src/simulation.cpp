@@ -326,9 +326,14 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   // t summed from equal steps lands a rounding error short of a multiple of `every` (t = 2.4999...
   // from dt = 0.002), and a stricter test for the write skipped every record from then on.
   const auto reached = [&](double when) { return state_.time >= when - 1e-12 * when; };
+  // The next output time is the first one after t, found from the times themselves rather than
+  // from the number of snapshots written: a restart may be given other outputs (--set run.outputs)
+  // and must neither step back to an earlier time nor overwrite an earlier snapshot's number.
+  std::size_t next = static_cast<std::size_t>(
+      std::upper_bound(times_.begin(), times_.end(), state_.time * (1 + 1e-12)) - times_.begin());
   RunStatus status = RunStatus::finished;
   message_.clear();
-  while (state_.output < static_cast<std::int64_t>(times_.size())) {
+  while (next < times_.size()) {
     if (interrupted) {
       status = RunStatus::interrupted;
       message_ = fmt::format("interrupted at t = {:.6g} (step {}); every snapshot written is complete", state_.time,
@@ -342,13 +347,14 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
                              state_.time);
       break;
     }
-    const double target = times_[state_.output];
+    const double target = times_[next];
     // Land on the output time exactly: the step that would reach or pass it is cut to it.
     const double dt_free = next_time_step(particles_, criteria_);
     const bool land = state_.time + dt_free >= target - 1e-12 * target;
     step(land ? target - state_.time : dt_free);
     if (land) {
       state_.time = target;
+      ++next;
       ++state_.output;
       write_output(out, fmt::format("snapshot_{:04d}.h5", state_.output));
     } else if (reached(next_record)) {

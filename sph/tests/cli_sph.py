@@ -75,6 +75,18 @@ with tempfile.TemporaryDirectory() as tmp:
     for k in ("particles", "rings", "rim_clamped_fraction", "mass_on_particles"):
         check(again["initial"].get(k) == series["initial"][k], f"t = 0 block kept across a restart: {k}")
 
+    # Restart in place with other output times, one of them before the restart time: the run goes on
+    # to the next one after it and numbers its snapshots on from the restart's.
+    out6 = os.path.join(tmp, "new-outputs")
+    shutil.copytree(out, out6)
+    r = run(["--restart", os.path.join(out6, "snapshot_0001.h5"), "--quiet", "--set", "run.outputs=[0.01, 0.02, 0.045]"])
+    check(r.returncode == 0, f"restart with new outputs: exit {r.returncode}: {r.stderr}")
+    moved = json.load(open(os.path.join(out6, "diagnostics.json")))
+    check([r["time"] for r in moved["records"]] == [0, 0.03, 0.045, 0.06], "record times after new outputs")
+    for n, t in (("snapshot_0001.h5", 0.03), ("snapshot_0002.h5", 0.045), ("snapshot_0003.h5", 0.06)):
+        with h5py.File(os.path.join(out6, n)) as f:
+            check(abs(f.attrs["time"] - t) < 1e-15, f"{n} at t = {t} after new outputs")
+
     # A drift past its bound stops the run with exit 4 and a message naming the drift.
     out4 = os.path.join(tmp, "drift")
     r = run([hot, "--out", out4, "--quiet", "--set", "particles=800", "--set", "t_end=0.06",

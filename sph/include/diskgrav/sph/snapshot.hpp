@@ -17,7 +17,7 @@ namespace diskgrav::sph {
 struct RunState {
   double time = 0;
   std::int64_t step = 0;
-  std::int64_t output = 0;  // index of the next output time to reach
+  std::int64_t output = 0;  // snapshots written after t = 0 (the last one's number)
   Tally accreted, lost;
   double energy0 = 0, lz0 = 0;  // totals at t = 0, the references of the drift checks
   double rim_clamped_mass = 0, mass_not_placed = 0;
