@@ -111,6 +111,7 @@ def analyse(d):
         "eta": scene_value(s, "sph.eta"),
         "dt_max": scene_value(s, "run.dt_max"),
         "particles": first["particles"],
+        "glass_steps": scene_value(s, "particles.glass_steps", 0),                   # runs before the key: rings
         "t_end": last["time"],
         "steps": last["step"],
         "Q_t0": {str(c): toomre_q(s, c) for c in Q_RADII},
@@ -141,18 +142,20 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
                         for t in (2, 4, 8, 16, 24, 32))
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
+        start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
-                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
+                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "
+                     f"{start} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
