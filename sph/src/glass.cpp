@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <random>
 #include <vector>
 
@@ -83,7 +82,7 @@ GlassReport relax_to_glass(Particles& p, const DiskModel& disk, double r_inner, 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   for (std::size_t i = 0; i < n; ++i) {
-    const double du = u(rng), dv = u(rng);
+    const double du = u(rng), dv = u(rng);  // drawn for every particle: the k-th draw is particle k's
     if (!moving[i]) continue;
     const double r = std::hypot(p.x[i], p.y[i]), phi = std::atan2(p.y[i], p.x[i]);
     const double d = std::sqrt(p.m[i] / disk.sigma(r));

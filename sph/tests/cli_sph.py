@@ -79,7 +79,8 @@ with tempfile.TemporaryDirectory() as tmp:
     # to the next one after it and numbers its snapshots on from the restart's.
     out6 = os.path.join(tmp, "new-outputs")
     shutil.copytree(out, out6)
-    r = run(["--restart", os.path.join(out6, "snapshot_0001.h5"), "--quiet", "--set", "run.outputs=[0.01, 0.02, 0.045]"])
+    r = run(["--restart", os.path.join(out6, "snapshot_0001.h5"), "--quiet",
+             "--set", "run.outputs=[0.01, 0.02, 0.045]"])
     check(r.returncode == 0, f"restart with new outputs: exit {r.returncode}: {r.stderr}")
     moved = json.load(open(os.path.join(out6, "diagnostics.json")))
     check([r["time"] for r in moved["records"]] == [0, 0.03, 0.045, 0.06], "record times after new outputs")

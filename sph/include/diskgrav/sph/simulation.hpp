@@ -57,8 +57,9 @@ class Simulation {
 
  private:
   void compute_forces();
-  // Places `disk` on particles_ (relaxed to a glass if the scene asks), sets entropies and the velocities of rotational equilibrium with the
-  // code's own forces (v_phi^2 clamped at 0 where pressure wins, tallied in state_).
+  // Places `disk` on particles_ (relaxed to a glass if the scene asks), sets entropies and the
+  // velocities of rotational equilibrium with the code's own forces (v_phi^2 clamped at 0 where
+  // pressure wins, tallied in state_).
   PlacementReport place_in_equilibrium(const DiskModel& disk);
   void remove_particles();
   // A snapshot named `file` (none if empty) and a diagnostics record, diagnostics.json rewritten.
