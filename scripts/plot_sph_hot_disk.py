@@ -108,6 +108,8 @@ def analyse(d):
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
         "central_mass": scene_value(s, "disk.central_mass"),
+        "disk_mass": scene_value(s, "disk.mass"),
+        "T0": scene_value(s, "disk.temperature"),
         "eta": scene_value(s, "sph.eta"),
         "dt_max": scene_value(s, "run.dt_max"),
         "particles": first["particles"],
@@ -142,10 +144,10 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
@@ -153,7 +155,7 @@ def table(rows):
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
-        lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
+        lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
                      f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "
                      f"{start} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
@@ -208,7 +210,8 @@ def chart(out, rows):
     ax[3].set(xlabel="t", title="|dL/L| and |dE/E| (faint), removed amounts included")
     ax[1].legend(fontsize=6)
     ns = sorted({r["particles"] for r in rows})
-    fig.suptitle(f"hot disk (T0 = 0.15, no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
+    disks = ", ".join(sorted({f"M_disk = {r['disk_mass']:g}, T0 = {r['T0']:g}" for r in rows}))
+    fig.suptitle(f"hot disk ({disks}; no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
     plt.close(fig)
