@@ -59,6 +59,7 @@ GlassReport relax_to_glass(Particles& p, const DiskModel& disk, double r_inner, 
   relaxing.gamma = 3;
   relaxing.alpha = 1;
   relaxing.balsara = false;  // full viscosity: it damps the relative motions too
+  relaxing.cullen_dehnen = false;
   relaxing.viscosity = true;
   Hydro hydro(relaxing);
   // K: sound speed 1 at the central density; it only sets the relaxation's own time unit.

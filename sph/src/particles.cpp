@@ -15,6 +15,7 @@ const std::vector<Particles::Field>& Particles::fields() {
       {"ay", &Particles::ay},         {"dentropy", &Particles::dentropy},
       {"vsig", &Particles::vsig},     {"phi_self", &Particles::phi_self},
       {"phi_central", &Particles::phi_central},
+      {"alpha", &Particles::alpha, true},  {"divv_old", &Particles::divv_old, true},
   };
   return f;
 }

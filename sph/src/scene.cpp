@@ -172,6 +172,7 @@ Scene extract(const toml::table& t) {
   s.eta = r.num("sph.eta");
   s.alpha = r.num("sph.alpha");
   s.balsara = r.flag("sph.balsara");
+  s.cullen_dehnen = r.flag("sph.cullen_dehnen");
   s.courant = r.num("sph.courant");
   s.force_factor = r.num("sph.force_factor");
   s.accretion_radius = r.num("sph.accretion_radius");
@@ -233,6 +234,8 @@ Scene extract(const toml::table& t) {
           "scene: particles.glass_steps > 0 needs rings.balanced = true and wave.amplitude = 0");
   check_positive("sph.eta", s.eta);
   check_non_negative("sph.alpha", s.alpha);
+  require(!(s.balsara && s.cullen_dehnen),
+          "scene: sph.cullen_dehnen replaces the Balsara switch: set sph.balsara = false with it");
   check_positive("sph.courant", s.courant);
   check_positive("sph.force_factor", s.force_factor);
   check_positive("sph.accretion_radius", s.accretion_radius);

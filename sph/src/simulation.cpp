@@ -34,6 +34,7 @@ HydroParams hydro_params(const Scene& s) {
   h.eta = s.eta;
   h.alpha = s.alpha;
   h.balsara = s.balsara;
+  h.cullen_dehnen = s.cullen_dehnen;
   return h;
 }
 
@@ -107,8 +108,9 @@ Simulation::Simulation(const Scene& scene)
   times_.push_back(scene.t_end);
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double dt) {
   hydro_.density(particles_);
+  hydro_.viscosity_switch(particles_, dt);
   hydro_.forces(particles_);
   const SolveReport* r = gravity_.add_accelerations(particles_);
   last_iterations_ = r ? r->iterations : 0;
@@ -237,7 +239,7 @@ Snapshot Simulation::snapshot() const {
 
 double Simulation::step(double limit) {
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
-  kdk_step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(); });
+  kdk_step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(dt); });
   state_.time += dt;
   ++state_.step;
   return dt;

@@ -72,6 +72,10 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   Particles& p = s.particles;
   const std::size_t n = static_cast<std::size_t>(f.read_int("particles"));
   for (const Particles::Field& field : Particles::fields()) {
+    if (field.optional && !f.has_dataset(field.name)) {
+      (p.*field.member).assign(n, 0.0);
+      continue;
+    }
     p.*field.member = f.read_1d(field.name);
     if ((p.*field.member).size() != n)
       throw InputError(fmt::format("{}: dataset '{}' has {} values, expected {}", path.string(), field.name,

@@ -1,6 +1,7 @@
-// The whole run on small disks: a hot Maclaurin disk (Q > 2, no rings) keeps sigma(r) and conserves
-// angular momentum on each grid over a capped time; total mass is exactly accounted for; a restart
-// from a snapshot continues bit for bit (Cartesian, and cylindrical with its SOR warm state).
+// The whole run on small disks: a hot Maclaurin disk (no rings) keeps sigma(r) and conserves angular
+// momentum on each grid over a capped time; total mass is exactly accounted for; a restart from a
+// snapshot continues bit for bit (Cartesian, cylindrical with its SOR warm state, and the
+// Cullen-Dehnen switch's state); that switch stays low in the disk's shear.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -138,6 +139,11 @@ TEST(Diagnostics, EveryMultipleOfTheIntervalGetsARecord) {
   std::filesystem::remove_all(dir);
 }
 
+// The switch's state (each alpha and the previous div v) is in the snapshot.
+TEST(Restart, CullenDehnenContinuesBitForBit) {
+  restart_is_exact({"sph.balsara=false", "sph.cullen_dehnen=true"}, "cullen_dehnen");
+}
+
 TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
   restart_is_exact({"gravity.solver=cylindrical", "gravity.budget=1"}, "cylindrical");
 }
@@ -244,4 +250,33 @@ TEST(InitialConditions, UnbalancedRingsKeepTheSmoothRotation) {
               ringless);
   EXPECT_LT(unbalanced, 2 * ringless);
   EXPECT_GT(balanced, 3 * unbalanced);
+}
+
+// The Cullen-Dehnen switch in the rotating disk: the limiter xi (shear against compression) keeps the
+// particles' alpha low where the flow is shear, where Balsara's switch leaves alpha |div v| / (|div v|
+// + |curl v|) of the order of the noise's. Median over r in [0.5, 1.6] after t = 0.5 (3000 particles,
+// T ~ sigma^2 so that no rim is clamped).
+TEST(Viscosity, CullenDehnenStaysLowInTheRotatingDisk) {
+  const auto dir = temp_dir("cullen_dehnen");
+  Simulation sim(load_scene(hot_disk, {"particles=3000", "t_end=0.5", "run.outputs=[]", "disk.temperature_exponent=2",
+                                       "sph.balsara=false", "sph.cullen_dehnen=true"}));
+  sim.initialise();
+  ASSERT_EQ(sim.run(dir, false), RunStatus::finished) << sim.message();
+  const Particles& p = sim.particles();
+  std::vector<double> alpha, balsara;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    if (r < 0.5 || r > 1.6) continue;
+    alpha.push_back(p.alpha[i]);
+    balsara.push_back(std::abs(p.divv[i]) / (std::abs(p.divv[i]) + std::abs(p.curlv[i])));
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double a = median(alpha), f = median(balsara);
+  std::printf("rotating disk at t = 0.5, r in [0.5, 1.6]: median Cullen-Dehnen alpha %.2e, Balsara factor %.2e\n",
+              a, f);
+  EXPECT_LT(a, 0.1 * f);
+  std::filesystem::remove_all(dir);
 }

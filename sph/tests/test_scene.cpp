@@ -73,6 +73,9 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=1.9"}); }).find("disk.inner_taper"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"glass_steps=-1"}); }).find("particles.glass_steps"), std::string::npos);
+  // The Cullen-Dehnen switch replaces Balsara's; both on is a contradiction, not a silent choice.
+  EXPECT_NE(input_error([] { load_scene("", {"sph.cullen_dehnen=true"}); }).find("sph.balsara = false"),
+            std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"glass_steps=10", "rings.balanced=false"}); }).find("rings.balanced"),
             std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"glass_steps=10", "wave.amplitude=0.01"}); }).find("wave.amplitude"),

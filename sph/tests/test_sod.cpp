@@ -1,5 +1,6 @@
 // Hydro alone (no gravity): Sod's shock tube in 2D against the exact Riemann solution (Toro 2009,
-// ch. 4): an L1 bound on sigma at two particle numbers and its convergence when the spacing halves.
+// ch. 4): an L1 bound on sigma at two particle numbers and its convergence when the spacing halves;
+// the same bound with the Cullen-Dehnen switch, whose alpha must rise at the shock and stay off ahead.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,8 +49,10 @@ class ExactRiemann {
     }
     // Right of the contact: shock.
     const double rho_star = r_.rho * (ps_ / r_.p + gm) / (gm * ps_ / r_.p + 1);
-    const double shock = r_.u + cr_ * std::sqrt((g_ + 1) / (2 * g_) * ps_ / r_.p + (g_ - 1) / (2 * g_));
-    return s < shock ? rho_star : r_.rho;
+    return s < shock_speed() ? rho_star : r_.rho;
+  }
+  double shock_speed() const {
+    return r_.u + cr_ * std::sqrt((g_ + 1) / (2 * g_) * ps_ / r_.p + (g_ - 1) / (2 * g_));
   }
 
  private:
@@ -70,7 +73,15 @@ class ExactRiemann {
 // Square lattices of equal-mass particles: spacing a for rho = 1 on x < 0, a sqrt(8) for rho = 1/8 on
 // x > 0, over [-1, 1] x [-0.5, 0.5]; run to t = 0.15; L1 of sigma against the exact density over the
 // particles with |y| < 0.2 and |x| < 0.45, which no wave from the free edges reaches by then.
-double sod_l1(double a) {
+struct SodResult {
+  double l1;
+  // Cullen-Dehnen, over |y| < 0.1: the largest alpha within 0.05 of the shock, in the rarefaction fan
+  // (-0.3 < x < -0.1) and in the still gas left of it (-0.6 < x < -0.4: the fan's head is at -0.18,
+  // smeared by a few support radii of 0.06; the free edge's rarefaction has come in to -0.7).
+  double alpha_shock = 0, alpha_fan = 0, alpha_still = 0;
+};
+
+SodResult sod(double a, bool cullen_dehnen = false) {
   const double gamma = 1.4, t_end = 0.15, m = a * a;
   const State left{1, 0, 1}, right{0.125, 0, 0.1};
   Particles p;
@@ -99,9 +110,12 @@ double sod_l1(double a) {
   HydroParams hp;
   hp.gamma = gamma;
   hp.balsara = false;  // a planar shock has no shear to protect
+  hp.cullen_dehnen = cullen_dehnen;
   Hydro hydro(hp);
+  double step = 0;  // the step the switch sees (0 at the start)
   auto forces = [&] {
     hydro.density(p);
+    hydro.viscosity_switch(p, step);
     hydro.forces(p);
   };
   forces();
@@ -110,18 +124,28 @@ double sod_l1(double a) {
   double t = 0;
   while (t < t_end - 1e-12) {
     const double dt = std::min(next_time_step(p, c), t_end - t);
+    step = dt;
     kdk_step(p, dt, [] {}, forces);
     t += dt;
   }
   const ExactRiemann exact(left, right, gamma);
-  double l1 = 0;
+  SodResult out{0};
+  const double shock = exact.shock_speed() * t_end;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (std::abs(p.y[i]) < 0.2 && std::abs(p.x[i]) < 0.45) {
-      l1 += std::abs(p.sigma[i] - exact.density(p.x[i] / t_end));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::abs(p.y[i]) >= 0.2) continue;
+    if (std::abs(p.x[i]) < 0.45) {
+      out.l1 += std::abs(p.sigma[i] - exact.density(p.x[i] / t_end));
       ++n;
     }
-  return l1 / n;
+    if (std::abs(p.y[i]) >= 0.1) continue;  // the free edges' waves reach |y| = 0.2 at some x
+    const double x = p.x[i], a_i = p.alpha[i];
+    if (std::abs(x - shock) < 0.05) out.alpha_shock = std::max(out.alpha_shock, a_i);
+    if (x > -0.3 && x < -0.1) out.alpha_fan = std::max(out.alpha_fan, a_i);
+    if (x > -0.6 && x < -0.4) out.alpha_still = std::max(out.alpha_still, a_i);
+  }
+  out.l1 /= n;
+  return out;
 }
 
 }  // namespace
@@ -136,10 +160,20 @@ TEST(SodShockTube, ExactRiemannSolverMatchesToro) {
 }
 
 TEST(SodShockTube, L1ErrorBoundedAndConverging) {
-  const double coarse = sod_l1(0.02), fine = sod_l1(0.01);
+  const double coarse = sod(0.02).l1, fine = sod(0.01).l1;
   std::printf("Sod L1(sigma): a = 0.02: %.4f, a = 0.01: %.4f, ratio %.2f\n", coarse, fine, coarse / fine);
   EXPECT_LT(coarse, 0.05);
   EXPECT_LT(fine, 0.03);
   // Discontinuities limit SPH to first order or a little below; demand at least order 0.5.
   EXPECT_GT(coarse / fine, std::pow(2.0, 0.5));
+}
+
+TEST(SodShockTube, CullenDehnenSwitchRisesAtTheShockAndStaysLowElsewhere) {
+  const SodResult r = sod(0.02, true);
+  std::printf("Sod with Cullen-Dehnen, a = 0.02: L1(sigma) %.4f; largest alpha at the shock %.3f, in the "
+              "rarefaction %.3f, in the still gas %.2g\n", r.l1, r.alpha_shock, r.alpha_fan, r.alpha_still);
+  EXPECT_LT(r.l1, 0.05);           // the fixed-alpha bound
+  EXPECT_GT(r.alpha_shock, 0.3);   // alpha_max = 1: the shock switches it on
+  EXPECT_LT(r.alpha_fan, 0.1);     // an expansion is no shock (fixed alpha: 1 there)
+  EXPECT_LT(r.alpha_still, 1e-3);  // nothing moves: off
 }

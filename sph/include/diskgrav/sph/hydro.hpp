@@ -6,7 +6,15 @@
 //              grad_i W(h_j) + Pi_ij grad_i Wbar_ij]
 //   viscosity: Pi_ij = -(alpha_ij / 2) v_sig w_ij / sigmabar_ij for approaching pairs (w_ij < 0),
 //              v_sig = c_i + c_j - 3 w_ij (Monaghan 1997), alpha_ij = alpha (f_i + f_j) / 2 with the
-//              Balsara (1995) switch f = |div v| / (|div v| + |curl v| + 1e-4 c / h)
+//              Balsara (1995) switch f = |div v| / (|div v| + |curl v| + 1e-4 c / h); or, with
+//              cullen_dehnen, alpha_ij = (alpha_i + alpha_j) / 2 of each particle's own coefficient
+//   switch:    Cullen & Dehnen (2010): alpha_i rises at once to
+//              alpha_loc = alpha h^2 A / (v^2 + h^2 A), A = xi max(-d(div v)/dt, 0), where compression
+//              grows, and decays towards it on tau = h / (2 l v), l = 0.05, where it does not (v: half
+//              the particle's largest signal velocity); their limiter
+//              xi = |2 (1 - R)^4 div v|^2 / (|2 (1 - R)^4 div v|^2 + S:S), with S the traceless symmetric
+//              velocity gradient and R = sum_j sign(div v_j) m_j W_ij / sigma_i, keeps it off in shear.
+//              d(div v)/dt is the change of div v since the last force pass over the step.
 //   heating:   dA_i/dt = (gamma - 1) / (2 sigma_i^(gamma-1)) sum_j m_j Pi_ij v_ij . grad_i Wbar_ij
 // h is the kernel's support radius (kernel.hpp). Threads (OpenMP) run over particles; every sum is a
 // gather in a fixed neighbour order, so results do not depend on the thread count.
@@ -23,6 +31,7 @@ struct HydroParams {
   double eta = 3.0;      // h = eta sqrt(m / sigma): about pi eta^2 = 28 neighbours
   double alpha = 1.0;    // viscosity coefficient (Monaghan 1997 signal-velocity form)
   bool balsara = true;   // Balsara switch on alpha
+  bool cullen_dehnen = false;  // per-particle alpha (Cullen & Dehnen 2010), in place of Balsara's
   bool viscosity = true; // off only to set up an initial equilibrium without shocks
 
   void validate() const;  // InputError naming the bad parameter
@@ -37,8 +46,13 @@ class Hydro {
   // Omega, p*, c, div v and curl v. Rebuilds the cell list. Returns the Newton iterations of the
   // slowest particle.
   int density(Particles& p);
+  // The Cullen-Dehnen switch: each particle's alpha after a step of dt, from the div v of density()
+  // at the new positions against divv_old, and the signal velocities of the last force pass. dt = 0
+  // (a start) sets alpha to 0 and only records div v. Does nothing unless cullen_dehnen.
+  void viscosity_switch(Particles& p, double dt);
   // Pressure and viscous accelerations into ax, ay (overwritten), dA/dt into dentropy, the largest
-  // signal velocity of each particle into vsig. Needs density() at the current positions.
+  // signal velocity of each particle into vsig. Needs density() at the current positions (and
+  // viscosity_switch() after it, with cullen_dehnen).
   void forces(Particles& p);
 
   // Internal energy per unit mass u = A sigma^(gamma-1) / (gamma - 1).

@@ -19,6 +19,9 @@ struct Particles {
   // Force pass: total acceleration, entropy rate, the largest signal velocity seen by each particle,
   // and the gravitational potential at the particle (self-gravity part and central body part).
   std::vector<double> ax, ay, dentropy, vsig, phi_self, phi_central;
+  // The Cullen-Dehnen switch (sph.cullen_dehnen): each particle's viscosity coefficient and its
+  // div v of the previous force pass (for d(div v)/dt). Zero and unused with the Balsara switch.
+  std::vector<double> alpha, divv_old;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
@@ -26,9 +29,11 @@ struct Particles {
   void compact(const std::vector<char>& keep);
 
   // Every per-particle double array with its snapshot name, for I/O that must not forget one.
+  // An optional field reads as zeros from a snapshot written before it existed.
   struct Field {
     const char* name;
     std::vector<double> Particles::*member;
+    bool optional = false;
   };
   static const std::vector<Field>& fields();
 };

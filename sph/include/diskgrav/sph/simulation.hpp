@@ -56,7 +56,8 @@ class Simulation {
   const std::vector<double>& output_times() const { return times_; }
 
  private:
-  void compute_forces();
+  // Density, the viscosity switch after a step of dt (0: a start), hydro forces and gravity.
+  void compute_forces(double dt = 0);
   // Places `disk` on particles_ (relaxed to a glass if the scene asks), sets entropies and the
   // velocities of rotational equilibrium with the code's own forces (v_phi^2 clamped at 0 where
   // pressure wins, tallied in state_).
