@@ -107,6 +107,7 @@ def analyse(d):
         "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
+        "cullen_dehnen": scene_value(s, "sph.cullen_dehnen", False),                # runs before the key: off
         "central_mass": scene_value(s, "disk.central_mass"),
         "disk_mass": scene_value(s, "disk.mass"),
         "T0": scene_value(s, "disk.temperature"),
@@ -144,7 +145,7 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | alpha, Balsara | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -156,7 +157,7 @@ def table(rows):
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
-                     f"{r['alpha']:g}, {'on' if r['balsara'] else 'off'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "
+                     f"{r['alpha']:g}, {'Cullen-Dehnen' if r['cullen_dehnen'] else 'Balsara' if r['balsara'] else 'none'} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "
                      f"{start} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "

@@ -152,8 +152,13 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       for (int m = 0; m < modes; ++m) a[m] = std::abs(c[k][m]) / bin_mass[k];
     fourier.push_back(a);
   }
-  std::vector<double> h(p.h);
-  std::sort(h.begin(), h.end());
+  // The spread of a per-particle quantity: min, median, 90th percentile, max (null without particles).
+  auto spread = [](std::vector<double> v) {
+    if (v.empty()) return nlohmann::json(nullptr);
+    std::sort(v.begin(), v.end());
+    return nlohmann::json{{"min", v.front()}, {"median", v[v.size() / 2]}, {"p90", v[v.size() * 9 / 10]},
+                          {"max", v.back()}};
+  };
   const Budget b = particle_budget(p, hydro);
   const double removed_energy = accreted.energy + lost.energy;
   auto tally_json = [](const Tally& t) {
@@ -181,10 +186,9 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       {"lost", tally_json(lost)},
       {"jeans_cells", {{"min", std::isfinite(jeans_min) ? nlohmann::json(jeans_min) : nlohmann::json(nullptr)},
                        {"fraction_below_4", p.size() ? static_cast<double>(below) / p.size() : 0.0}}},
-      {"smoothing_support", h.empty() ? nlohmann::json(nullptr)
-                                      : nlohmann::json{{"min", h.front()}, {"median", h[h.size() / 2]},
-                                                       {"p90", h[h.size() * 9 / 10]}, {"max", h.back()}}},
+      {"smoothing_support", spread(p.h)},
   };
+  if (hydro.params().cullen_dehnen) r["viscosity_alpha"] = spread(p.alpha);
   return r;
 }
 
