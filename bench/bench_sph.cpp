@@ -1,5 +1,6 @@
 // SPH step cost: one KDK step (density, forces, deposit + solve + interpolate, removal) of the paper's
-// disk on each grid, reported as particle updates per second; and the hydro part alone (density +
+// disk on each grid (and with the Cullen-Dehnen switch on the Cartesian grid), reported as particle
+// updates per second; and the hydro part alone (density +
 // forces), so the gravity share follows from the ratio in the same run. Particle counts 20 000 and
 // 160 000 by default (BM_.*/640000 with --benchmark_filter for the big scene). And the force loop's
 // symmetric neighbour query on a disk with a few particles thrown out to a sparse rim, h ~ 1 (the hot
@@ -19,15 +20,15 @@ namespace {
 
 using namespace diskgrav::sph;
 
-std::unique_ptr<Simulation> disk(const std::string& solver, long particles) {
-  auto sim = std::make_unique<Simulation>(
-      load_scene("", {"particles=" + std::to_string(particles), "gravity.solver=" + solver}));
+std::unique_ptr<Simulation> disk(const std::string& solver, long particles, std::vector<std::string> sets = {}) {
+  sets.insert(sets.begin(), {"particles=" + std::to_string(particles), "gravity.solver=" + solver});
+  auto sim = std::make_unique<Simulation>(load_scene("", sets));
   sim->initialise();
   return sim;
 }
 
-void step(benchmark::State& state, const std::string& solver) {
-  auto sim = disk(solver, state.range(0));
+void step(benchmark::State& state, const std::string& solver, const std::vector<std::string>& sets = {}) {
+  auto sim = disk(solver, state.range(0), sets);
   for (auto _ : state) sim->step(1.0);
   state.counters["particle_updates_per_second"] =
       benchmark::Counter(double(sim->particles().size()), benchmark::Counter::kIsIterationInvariantRate);
@@ -35,6 +36,10 @@ void step(benchmark::State& state, const std::string& solver) {
 
 void BM_SphStepCartesian(benchmark::State& state) { step(state, "cartesian"); }
 void BM_SphStepCylindrical(benchmark::State& state) { step(state, "cylindrical"); }
+// The Cullen-Dehnen switch's own neighbour pass (R and the velocity gradient) on top of a step.
+void BM_SphStepCartesianCullenDehnen(benchmark::State& state) {
+  step(state, "cartesian", {"sph.balsara=false", "sph.cullen_dehnen=true"});
+}
 
 void BM_SphHydroOnly(benchmark::State& state) {
   auto sim = disk("cartesian", state.range(0));
@@ -85,6 +90,7 @@ void BM_CellListSymmetricQuery(benchmark::State& state) {
 BENCHMARK(BM_CellListSymmetricQuery)->Arg(0)->Arg(32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphStepCartesian)->Arg(20000)->Arg(160000)->Arg(640000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphStepCylindrical)->Arg(20000)->Arg(160000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SphStepCartesianCullenDehnen)->Arg(20000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SphHydroOnly)->Arg(20000)->Arg(160000)->Arg(640000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
