@@ -146,8 +146,8 @@ void Hydro::viscosity_switch(Particles& p, double dt) {
       nb.clear();
       cells_.query(p.x[i], p.y[i], p.h[i], false, nb);
       const double hi = p.h[i];
-      // R (the fraction of the neighbours' mass that is compressing, signed) and the velocity
-      // gradient T_ab = dv_a / dx_b = -sum_j m_j v_ij,a grad_b W_ij / (Omega_i sigma_i).
+      // R (-1: every neighbour compressing, +1: every one expanding) and the velocity gradient
+      // T_ab = dv_a / dx_b = -sum_j m_j v_ij,a grad_b W_ij / (Omega_i sigma_i).
       double r_sum = 0, txx = 0, txy = 0, tyx = 0, tyy = 0;
       for (std::size_t j : nb) {
         const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
