@@ -38,6 +38,23 @@ double median_h(const std::vector<double>& h) {
   return c[c.size() / 2];
 }
 
+// body(i, neighbours) for every particle i, threads over particles: the cell list's neighbours within
+// h_i (symmetric: also those whose h_j reaches i), in its fixed order.
+template <class Body>
+void for_each_with_neighbours(const CellList& cells, const Particles& p, bool symmetric, Body&& body) {
+  const std::size_t n = p.size();
+#pragma omp parallel
+  {
+    std::vector<std::size_t> nb;
+#pragma omp for schedule(dynamic, 128)
+    for (std::size_t i = 0; i < n; ++i) {
+      nb.clear();
+      cells.query(p.x[i], p.y[i], p.h[i], symmetric, nb);
+      body(i, nb);
+    }
+  }
+}
+
 }  // namespace
 
 int Hydro::density(Particles& p) {
@@ -130,7 +147,6 @@ int Hydro::density(Particles& p) {
 
 void Hydro::viscosity_switch(Particles& p, double dt) {
   if (!params_.cullen_dehnen) return;
-  const std::size_t n = p.size();
   if (!(dt > 0)) {
     std::fill(p.alpha.begin(), p.alpha.end(), 0.0);
     p.divv_old = p.divv;
@@ -138,48 +154,41 @@ void Hydro::viscosity_switch(Particles& p, double dt) {
   }
   constexpr double decay = 0.05;  // Cullen & Dehnen's l: alpha relaxes over about 10 h / v
   const double alpha_max = params_.alpha;
-#pragma omp parallel
-  {
-    std::vector<std::size_t> nb;
-#pragma omp for schedule(dynamic, 128)
-    for (std::size_t i = 0; i < n; ++i) {
-      nb.clear();
-      cells_.query(p.x[i], p.y[i], p.h[i], false, nb);
-      const double hi = p.h[i];
-      // R (-1: every neighbour compressing, +1: every one expanding) and the velocity gradient
-      // T_ab = dv_a / dx_b = -sum_j m_j v_ij,a grad_b W_ij / (Omega_i sigma_i).
-      double r_sum = 0, txx = 0, txy = 0, tyx = 0, tyy = 0;
-      for (std::size_t j : nb) {
-        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
-        if (r >= hi) continue;
-        r_sum += (p.divv[j] < 0 ? -1.0 : 1.0) * p.m[j] * WendlandC2::w(r, hi);
-        if (r > 0) {
-          const double g = p.m[j] * WendlandC2::dw_dr(r, hi) / r;
-          const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
-          txx += g * vx * dx;
-          txy += g * vx * dy;
-          tyx += g * vy * dx;
-          tyy += g * vy * dy;
-        }
+  for_each_with_neighbours(cells_, p, false, [&](std::size_t i, const std::vector<std::size_t>& nb) {
+    const double hi = p.h[i];
+    // R (-1: every neighbour compressing, +1: every one expanding) and the velocity gradient
+    // T_ab = dv_a / dx_b = -sum_j m_j v_ij,a grad_b W_ij / (Omega_i sigma_i).
+    double r_sum = 0, txx = 0, txy = 0, tyx = 0, tyy = 0;
+    for (std::size_t j : nb) {
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
+      if (r >= hi) continue;
+      r_sum += (p.divv[j] < 0 ? -1.0 : 1.0) * p.m[j] * WendlandC2::w(r, hi);
+      if (r > 0) {
+        const double g = p.m[j] * WendlandC2::dw_dr(r, hi) / r;
+        const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
+        txx += g * vx * dx;
+        txy += g * vx * dy;
+        tyx += g * vy * dx;
+        tyy += g * vy * dy;
       }
-      const double norm = -1 / (p.omega[i] * p.sigma[i]);
-      const double sxx = 0.5 * norm * (txx - tyy), sxy = 0.5 * norm * (txy + tyx);
-      const double shear2 = 2 * (sxx * sxx + sxy * sxy);  // S:S
-      const double R = r_sum / p.sigma[i];
-      const double q = 2 * std::pow(1 - R, 4) * p.divv[i], q2 = q * q;
-      const double xi = q2 > 0 ? q2 / (q2 + shear2) : 0.0;
-      const double a = xi * std::max(-(p.divv[i] - p.divv_old[i]) / dt, 0.0);
-      const double v = 0.5 * p.vsig[i], h2a = hi * hi * a;
-      const double alpha_loc = h2a > 0 ? alpha_max * h2a / (v * v + h2a) : 0.0;
-      const double tau = hi / (2 * decay * v);
-      p.alpha[i] = p.alpha[i] < alpha_loc ? alpha_loc : alpha_loc + (p.alpha[i] - alpha_loc) * std::exp(-dt / tau);
     }
-  }
+    const double norm = -1 / (p.omega[i] * p.sigma[i]);
+    const double sxx = 0.5 * norm * (txx - tyy), sxy = 0.5 * norm * (txy + tyx);
+    const double shear2 = 2 * (sxx * sxx + sxy * sxy);  // S:S
+    const double R = r_sum / p.sigma[i];
+    const double q = 2 * std::pow(1 - R, 4) * p.divv[i], q2 = q * q;
+    const double xi = q2 > 0 ? q2 / (q2 + shear2) : 0.0;
+    const double a = xi * std::max(-(p.divv[i] - p.divv_old[i]) / dt, 0.0);
+    const double v = 0.5 * p.vsig[i], h2a = hi * hi * a;
+    const double alpha_loc = h2a > 0 ? alpha_max * h2a / (v * v + h2a) : 0.0;
+    const double tau = hi / (2 * decay * v);
+    const double decayed = alpha_loc + (p.alpha[i] - alpha_loc) * std::exp(-dt / tau);
+    p.alpha[i] = p.alpha[i] < alpha_loc ? alpha_loc : decayed;
+  });
   p.divv_old = p.divv;
 }
 
 void Hydro::forces(Particles& p) {
-  const std::size_t n = p.size();
   const double gamma = params_.gamma;
   const double alpha = params_.viscosity ? params_.alpha : 0.0;
   const bool own = params_.cullen_dehnen;  // each particle's alpha, not alpha times a switch
@@ -191,42 +200,35 @@ void Hydro::forces(Particles& p) {
     if (!params_.balsara) return 1.0;
     return std::abs(p.divv[k]) / (std::abs(p.divv[k]) + std::abs(p.curlv[k]) + 1e-4 * p.sound[k] / p.h[k]);
   };
-#pragma omp parallel
-  {
-    std::vector<std::size_t> nb;
-#pragma omp for schedule(dynamic, 128)
-    for (std::size_t i = 0; i < n; ++i) {
-      nb.clear();
-      cells_.query(p.x[i], p.y[i], p.h[i], true, nb);
-      const double hi = p.h[i], si = p.sigma[i], ci = p.sound[i];
-      const double pi_term = p.pressure[i] / (p.omega[i] * si * si);
-      const double fi = factor(i);
-      double ax = 0, ay = 0, heat = 0, vsig_max = 2 * ci;
-      for (std::size_t j : nb) {
-        if (j == i) continue;
-        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
-        if (r == 0) continue;
-        const double gi = WendlandC2::dw_dr(r, hi), gj = WendlandC2::dw_dr(r, p.h[j]);
-        const double pj_term = p.pressure[j] / (p.omega[j] * p.sigma[j] * p.sigma[j]);
-        double scalar = p.m[j] * (pi_term * gi + pj_term * gj);  // times r_ij / r: the acceleration is -scalar r_ij/r
-        const double w = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
-        const double vsig = ci + p.sound[j] - 3 * std::min(w, 0.0);
-        vsig_max = std::max(vsig_max, vsig);
-        if (w < 0 && alpha > 0) {
-          const double visc = -scale * 0.5 * (fi + factor(j)) * vsig * w / (si + p.sigma[j]);  // Pi_ij
-          const double gbar = 0.5 * (gi + gj);
-          scalar += p.m[j] * visc * gbar;
-          heat += p.m[j] * visc * gbar * w;
-        }
-        ax -= scalar * dx / r;
-        ay -= scalar * dy / r;
+  for_each_with_neighbours(cells_, p, true, [&](std::size_t i, const std::vector<std::size_t>& nb) {
+    const double hi = p.h[i], si = p.sigma[i], ci = p.sound[i];
+    const double pi_term = p.pressure[i] / (p.omega[i] * si * si);
+    const double fi = factor(i);
+    double ax = 0, ay = 0, heat = 0, vsig_max = 2 * ci;
+    for (std::size_t j : nb) {
+      if (j == i) continue;
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
+      if (r == 0) continue;
+      const double gi = WendlandC2::dw_dr(r, hi), gj = WendlandC2::dw_dr(r, p.h[j]);
+      const double pj_term = p.pressure[j] / (p.omega[j] * p.sigma[j] * p.sigma[j]);
+      double scalar = p.m[j] * (pi_term * gi + pj_term * gj);  // times r_ij / r: the acceleration is -scalar r_ij/r
+      const double w = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
+      const double vsig = ci + p.sound[j] - 3 * std::min(w, 0.0);
+      vsig_max = std::max(vsig_max, vsig);
+      if (w < 0 && alpha > 0) {
+        const double visc = -scale * 0.5 * (fi + factor(j)) * vsig * w / (si + p.sigma[j]);  // Pi_ij
+        const double gbar = 0.5 * (gi + gj);
+        scalar += p.m[j] * visc * gbar;
+        heat += p.m[j] * visc * gbar * w;
       }
-      p.ax[i] = ax;
-      p.ay[i] = ay;
-      p.dentropy[i] = (gamma - 1) / (2 * std::pow(si, gamma - 1)) * heat;
-      p.vsig[i] = vsig_max;
+      ax -= scalar * dx / r;
+      ay -= scalar * dy / r;
     }
-  }
+    p.ax[i] = ax;
+    p.ay[i] = ay;
+    p.dentropy[i] = (gamma - 1) / (2 * std::pow(si, gamma - 1)) * heat;
+    p.vsig[i] = vsig_max;
+  });
 }
 
 }  // namespace diskgrav::sph
