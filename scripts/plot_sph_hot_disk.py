@@ -11,8 +11,11 @@ Per run (one per grid), from diagnostics.json:
   mass        particles + accreted + lost against the initial mass (exact bookkeeping); accreted and
               lost mass as fractions of the disk
   Q           Toomre Q at t = 0 at r = 0.5, 1.0, 1.5 (kappa from the particles' v_phi(r), c^2 = gamma* T)
+  transport   (runs whose records carry the FlowProfile keys) at r = 0.3, 0.5, 1.0: the particles'
+              velocity dispersion about the mean flow over c, and the angular momentum the forces and
+              the random motions carry outwards as alphas (a last table in hot_disk.md, transport.png)
 
-Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png and copies each run's diagnostics.json to
+Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png (and OUT/transport.png) and copies each run's diagnostics.json to
 OUT/runs/NAME/ (the series the figure is drawn from; OUT/runs/* as RUN_DIRs redraws from those).
 
 Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
@@ -94,6 +97,65 @@ def toomre_q(series, c):
     return math.sqrt(max(st["kappa2"], 0.0) * c2) / (math.pi * st["sigma"])
 
 
+TRANSPORT_RADII = (0.3, 0.5, 1.0)
+TRANSPORT_WINDOW = (2.0, 8.0)   # the time average of the stresses: after the inner disk has disordered
+
+
+def band_mean(series, rec, key, r0, power=1, half=0.05):
+    """Mass-weighted mean of a per-bin record key (to the power) over the diagnostics' bins within
+    r0 +- half (empty bins hold 0 and weigh nothing)."""
+    r = np.array(series["axes"]["r"])
+    sel = np.abs(r - r0) < half
+    w = np.array(rec["sigma_r_mass"])[sel] * r[sel]
+    return float(np.sum(w * np.array(rec[key])[sel] ** power) / np.sum(w)) if np.sum(w) > 0 else 0.0
+
+
+def force_flux(series, rec, r0):
+    """The angular momentum per unit time that the forces carry out through r0: minus the torque on
+    every bin inside it (pair forces are central; diagnostics.hpp, FlowProfile)."""
+    r = np.array(series["axes"]["r"])
+    dr = r[1] - r[0]
+    return -float(np.sum(np.array(rec["torque_r"])[r + dr / 2 <= r0 + 1e-9]))
+
+
+def transport(series):
+    """What carries the angular momentum (records with the FlowProfile keys; None before them):
+    per radius of TRANSPORT_RADII and record, the particles' velocity dispersion over c = T*^(1/2), the
+    forces' stress as an alpha, F / (2 pi r^2 sigma T*), and the Reynolds stress's,
+    <dv_r dv_phi> / T*; their means over TRANSPORT_WINDOW; and the first time the dispersion passes
+    0.05 c at each radius."""
+    recs = series["records"]
+    if "torque_r" not in recs[0]:
+        return None
+    r = np.array(series["axes"]["r"])
+    t = np.array([q["time"] for q in recs])
+
+    def sigma_t(q, r0):  # sigma T* in the band (area-weighted, as the stresses' normalisation)
+        sel = np.abs(r - r0) < 0.05
+        return float(np.sum((np.array(q["sigma_r_mass"]) * np.array(q["temperature_r"]) * r)[sel]) / np.sum(r[sel]))
+
+    out = {"radii": list(TRANSPORT_RADII), "window": list(TRANSPORT_WINDOW), "dispersion_over_c": {},
+           "alpha_force": {}, "alpha_reynolds": {}}
+    for r0 in TRANSPORT_RADII:
+        disp, af, ar = [], [], []
+        for q in recs:
+            T = band_mean(series, q, "temperature_r", r0)
+            disp.append(math.sqrt(band_mean(series, q, "dispersion_r", r0, power=2) / T) if T > 0 else 0.0)
+            st = sigma_t(q, r0)
+            af.append(force_flux(series, q, r0) / (2 * math.pi * r0 ** 2 * st) if st > 0 else 0.0)
+            ar.append(band_mean(series, q, "reynolds_r", r0) / T if T > 0 else 0.0)
+        out["dispersion_over_c"][str(r0)] = disp
+        out["alpha_force"][str(r0)] = af
+        out["alpha_reynolds"][str(r0)] = ar
+    win = (t >= TRANSPORT_WINDOW[0] - 1e-6) & (t <= TRANSPORT_WINDOW[1] + 1e-6)
+    out["alpha_force_mean"] = {k: float(np.mean(np.array(v)[win])) for k, v in out["alpha_force"].items()}
+    out["alpha_reynolds_mean"] = {k: float(np.mean(np.array(v)[win])) for k, v in out["alpha_reynolds"].items()}
+    out["dispersion_passes_0.05_at"] = {k: next((float(a) for a, d in zip(t, v) if d > 0.05), None)
+                                        for k, v in out["dispersion_over_c"].items()}
+
+    return out
+
+
 def analyse(d):
     s = json.load(open(os.path.join(d, "diagnostics.json")))
     recs = s["records"]
@@ -134,14 +196,18 @@ def analyse(d):
         "lost_fraction": last["mass"]["lost"] / m0,
         "profiles": {str(t): binned(s, min(recs, key=lambda r: abs(r["time"] - t)), 0.3, 1.8)[1].tolist()
                      for t in (0.0, 8.0, 16.0, 24.0, 32.0)},
+        "transport": transport(s),
         "scene_sha256": scene_sha256(s),
         "run_git_commit": s["provenance"].get("git_commit"),
         "_series": d,
     }
 
 
-def at(row, key, t):
+def at(row, key, t, series=None):
+    """The value of row[key] (or of the given series) at the record nearest t."""
     k = min(range(len(row["time"])), key=lambda i: abs(row["time"][i] - t))
+    if series is not None:
+        return series[k]
     return row[key]["inner"][k] if key == "profile_change" else row[key][k]
 
 
@@ -178,7 +244,63 @@ def table(rows):
         lines.append(f"| {r['name']} | " + " | ".join(cells) + " |")
     lines.append(f"| orbital period 2 pi r / v_phi at the bin centre, t = 0, {rows[0]['name']} | " +
                  " | ".join("-" if p is None else f"{p:.1f}" for p in rows[0]["orbital_period"]) + " |")
+    tr = [r for r in rows if r["transport"]]
+    if tr:
+        t0 = tr[0]["transport"]
+        w = "-".join(f"{v:g}" for v in t0["window"])
+        lines += ["", "What carries the angular momentum (diagnostics' FlowProfile; docs/sph.md, Diagnostics). "
+                      "Dispersion: the particles' rms velocity about their bin's mean flow over c = T*^(1/2), "
+                      "within 0.05 of r; alpha_force = F / (2 pi r^2 sigma T*) with F the angular momentum per "
+                      "unit time that pressure, viscosity and self-gravity carry out through r (minus the forces' "
+                      f"torque inside r); alpha_Reynolds = <dv_r dv_phi> / T*; both averaged over t = {w}.", "",
+                  "| run | dispersion / c at t = 1 / 2 / 4 / 8, " + ", ".join(f"r = {x:g}" for x in t0["radii"]) +
+                  " | dispersion first above 0.05 c at t, " + " / ".join(f"{x:g}" for x in t0["radii"]) +
+                  " | alpha_force, " + " / ".join(f"{x:g}" for x in t0["radii"]) +
+                  " | alpha_Reynolds, " + " / ".join(f"{x:g}" for x in t0["radii"]) + " |",
+                  "|---|" + "---|" * len(t0["radii"]) + "---|---|---|"]
+        for r in tr:
+            t = r["transport"]
+            disp = [" / ".join(f"{at(r, None, tt, t['dispersion_over_c'][str(x)]):.3f}" if tt <= r["t_end"] + 1e-6 else "-"
+                               for tt in (1, 2, 4, 8)) for x in t["radii"]]
+            first = " / ".join("-" if v is None else f"{v:.1f}" for v in t["dispersion_passes_0.05_at"].values())
+            af = " / ".join(f"{v:.4f}" for v in t["alpha_force_mean"].values())
+            ar = " / ".join(f"{v:.4f}" for v in t["alpha_reynolds_mean"].values())
+            lines.append(f"| {r['name']} | " + " | ".join(disp) + f" | {first} | {af} | {ar} |")
     return "\n".join(lines) + "\n"
+
+
+def transport_chart(out, rows, labels):
+    """The particles' velocity dispersion against time at the transport radii, and the two stresses
+    at r = 0.5, for the runs with FlowProfile records."""
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
+    styles = ("-", "--", ":")
+    for k, (r, name) in enumerate(zip(rows, labels)):
+        t = r["transport"]
+        if not t:
+            continue
+        colour = f"C{k % 10}"
+        for x, style in zip(t["radii"], styles):
+            ax[0].semilogy(r["time"], np.maximum(t["dispersion_over_c"][str(x)], 1e-4), style, color=colour,
+                           label=name if style == "-" else None)
+        ax[1].plot(r["time"], t["alpha_force"]["0.5"], "-", color=colour, label=name)
+        ax[2].plot(r["time"], t["alpha_reynolds"]["0.5"], "-", color=colour, label=name)
+    radii = ", ".join(f"{x:g} ({s})" for x, s in zip(TRANSPORT_RADII, ("solid", "dashed", "dotted")))
+    ax[0].set(xlabel="t", ylabel="velocity dispersion / c", title=f"particle disorder at r = {radii}")
+    ax[1].set(xlabel="t", ylabel="alpha_force", title="forces' stress at r = 0.5 (pressure, viscosity, gravity)")
+    ax[2].set(xlabel="t", ylabel="alpha_Reynolds", title="Reynolds stress of the random motions at r = 0.5")
+    for a in ax[1:]:
+        a.axhline(0, color="k", lw=0.6)
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "transport.png"), dpi=110)
+    plt.close(fig)
+
+
+def run_labels(rows):
+    """The parts of the run folders' names (grid, N, --set) that are not common to all rows."""
+    parts = [r["name"].split("-") for r in rows]
+    common = set.intersection(*(set(p) for p in parts)) if len(rows) > 1 else set()
+    return ["-".join(t for t in p if t not in common) or r["name"] for p, r in zip(parts, rows)]
 
 
 def chart(out, rows):
@@ -188,10 +310,7 @@ def chart(out, rows):
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
     styles = itertools.cycle(("-", "--", "-.", ":"))
-    # Labels: the parts of the run folders' names (grid, N, --set) that are not common to all rows.
-    parts = [r["name"].split("-") for r in rows]
-    common = set.intersection(*(set(p) for p in parts)) if len(rows) > 1 else set()
-    labels = ["-".join(t for t in p if t not in common) or r["name"] for p, r in zip(parts, rows)]
+    labels = run_labels(rows)
     for k, (r, name) in enumerate(zip(rows, labels)):
         colour, style = f"C{k % 10}", next(styles)
         for t, prof in r["profiles"].items():
@@ -226,6 +345,8 @@ def main():
     rows = [analyse(d) for d in sys.argv[2:]]
     os.makedirs(out, exist_ok=True)
     chart(out, rows)
+    if any(r["transport"] for r in rows):
+        transport_chart(out, rows, run_labels(rows))
     write_atomically(os.path.join(out, "hot_disk.md"), table(rows))
     for r in rows:
         dest = os.path.join(out, "runs", r["name"])

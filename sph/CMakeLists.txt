@@ -29,7 +29,7 @@ endif()
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(sph_tests
     SOURCES tests/test_kernel.cpp tests/test_scene.cpp tests/test_sod.cpp tests/test_gravity_coupling.cpp
-            tests/test_disk.cpp tests/test_glass.cpp tests/test_hydro_forces.cpp
+            tests/test_disk.cpp tests/test_glass.cpp tests/test_hydro_forces.cpp tests/test_diagnostics.cpp
     LIBS diskgrav_sph diskgrav_validation)
   add_test(NAME sph_cli_bad_input
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>

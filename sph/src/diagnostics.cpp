@@ -64,6 +64,46 @@ RadialProfile azimuthal_average(const Particles& p, double r_max, int bins) {
   return prof;
 }
 
+FlowProfile flow_profile(const Particles& p, double r_max, int bins) {
+  FlowProfile f;
+  for (auto* v : {&f.vphi, &f.vr, &f.temperature, &f.dispersion, &f.reynolds, &f.torque}) v->assign(bins, 0.0);
+  std::vector<double> mass(bins, 0.0);
+  // Each particle's bin (bins: outside, or at the origin) and its r.
+  auto bin = [&](std::size_t i, double& r) {
+    r = std::hypot(p.x[i], p.y[i]);
+    return r > 0 ? std::min(static_cast<int>(r / r_max * bins), bins) : bins;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double r;
+    const int k = bin(i, r);
+    if (k >= bins) continue;
+    mass[k] += p.m[i];
+    f.vphi[k] += p.m[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) / r;
+    f.vr[k] += p.m[i] * (p.x[i] * p.vx[i] + p.y[i] * p.vy[i]) / r;
+    f.temperature[k] += p.m[i] * p.pressure[i] / p.sigma[i];
+    f.torque[k] += p.m[i] * (p.x[i] * p.ay[i] - p.y[i] * p.ax[i]);
+  }
+  for (int k = 0; k < bins; ++k)
+    if (mass[k] > 0)
+      for (auto* v : {&f.vphi, &f.vr, &f.temperature}) (*v)[k] /= mass[k];
+  // The motions about each bin's mean flow.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double r;
+    const int k = bin(i, r);
+    if (k >= bins) continue;
+    const double dvr = (p.x[i] * p.vx[i] + p.y[i] * p.vy[i]) / r - f.vr[k];
+    const double dvphi = (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) / r - f.vphi[k];
+    f.dispersion[k] += p.m[i] * (dvr * dvr + dvphi * dvphi);
+    f.reynolds[k] += p.m[i] * dvr * dvphi;
+  }
+  for (int k = 0; k < bins; ++k)
+    if (mass[k] > 0) {
+      f.dispersion[k] = std::sqrt(f.dispersion[k] / mass[k]);
+      f.reynolds[k] /= mass[k];
+    }
+  return f;
+}
+
 std::vector<double> ring_amplitudes(const RadialProfile& prof, const DiskModel& disk) {
   std::vector<double> a;
   for (double c : disk.centres) {
@@ -108,22 +148,7 @@ nlohmann::json Diagnostics::axes() const {
 nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
                                    const Tally& accreted, const Tally& lost, double time) const {
   const RadialProfile prof = azimuthal_average(p, scene_.r_max, static_cast<int>(scene_.bins));
-  // Rotation v_phi(r) and T*(r) = p*/sigma, mass-weighted per bin: kappa and c for the WKB estimates.
-  const int nb = static_cast<int>(scene_.bins);
-  std::vector<double> vphi(nb, 0.0), temp(nb, 0.0), w(nb, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = std::hypot(p.x[i], p.y[i]);
-    const int k = static_cast<int>(r / scene_.r_max * nb);
-    if (k >= nb || r == 0) continue;
-    vphi[k] += p.m[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) / r;
-    temp[k] += p.m[i] * p.pressure[i] / p.sigma[i];
-    w[k] += p.m[i];
-  }
-  for (int k = 0; k < nb; ++k)
-    if (w[k] > 0) {
-      vphi[k] /= w[k];
-      temp[k] /= w[k];
-    }
+  const FlowProfile flow = flow_profile(p, scene_.r_max, static_cast<int>(scene_.bins));
   // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
   constexpr int modes = 16;
   const int fb = static_cast<int>(scene_.fourier_bins);
@@ -169,8 +194,12 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       {"particles", p.size()},
       {"sigma_r", prof.sigma},
       {"sigma_r_mass", prof.sigma_mass},
-      {"vphi_r", vphi},
-      {"temperature_r", temp},
+      {"vphi_r", flow.vphi},
+      {"temperature_r", flow.temperature},
+      {"vr_r", flow.vr},
+      {"dispersion_r", flow.dispersion},
+      {"reynolds_r", flow.reynolds},
+      {"torque_r", flow.torque},
       {"ring_amplitude", ring_amplitudes(prof, disk_)},
       {"fourier", fourier},
       {"clumps", clumps(p)},

@@ -29,7 +29,7 @@ double next_time_step(const Particles& p, const StepCriteria& c) {
   return dt;
 }
 
-void kdk_step(Particles& p, double dt, const std::function<void()>& after_drift, const std::function<void()>& forces) {
+void Leapfrog::step(Particles& p, double dt, const std::function<void()>& after_drift, const std::function<void()>& forces) {
   const double half = 0.5 * dt;
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
@@ -43,19 +43,21 @@ void kdk_step(Particles& p, double dt, const std::function<void()>& after_drift,
   after_drift();
   // Keep the half-step values; predict to the full step for the force pass.
   const std::size_t m = p.size();
-  std::vector<double> vx(p.vx), vy(p.vy), a(p.entropy);
+  vx_.assign(p.vx.begin(), p.vx.end());
+  vy_.assign(p.vy.begin(), p.vy.end());
+  a_.assign(p.entropy.begin(), p.entropy.end());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
     p.vx[i] += half * p.ax[i];
     p.vy[i] += half * p.ay[i];
-    p.entropy[i] = a[i] + half * p.dentropy[i];
+    p.entropy[i] = a_[i] + half * p.dentropy[i];
   }
   forces();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
-    p.vx[i] = vx[i] + half * p.ax[i];
-    p.vy[i] = vy[i] + half * p.ay[i];
-    p.entropy[i] = a[i] + half * p.dentropy[i];
+    p.vx[i] = vx_[i] + half * p.ax[i];
+    p.vy[i] = vy_[i] + half * p.ay[i];
+    p.entropy[i] = a_[i] + half * p.dentropy[i];
   }
 }
 

@@ -240,7 +240,7 @@ Snapshot Simulation::snapshot() const {
 
 double Simulation::step(double limit) {
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
-  kdk_step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(dt); });
+  leapfrog_.step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(dt); });
   state_.time += dt;
   ++state_.step;
   return dt;

@@ -32,8 +32,7 @@ nlohmann::json read_series(const std::filesystem::path& dir) {
 
 // sigma(r) in 0.1-wide bins over [0.5, 1.6] at the first and last record; the largest relative change.
 // (Inside 0.5 the disk drains into the accretion radius, a numerical transport that shrinks with the
-// smoothing length, results/sph/hot-disk/README.md; outside 1.6 the
-// free rim spreads.)
+// particle spacing, results/sph/hot-disk/README.md; outside 1.6 the free rim spreads.)
 double profile_change(const nlohmann::json& series) {
   const auto& first = series["records"].front()["sigma_r"];
   const auto& last = series["records"].back()["sigma_r"];

@@ -122,11 +122,12 @@ SodResult sod(double a, bool cullen_dehnen = false, bool integral_gradients = fa
   forces();
   StepCriteria c;
   c.dt_max = 1;
+  Leapfrog leapfrog;
   double t = 0;
   while (t < t_end - 1e-12) {
     const double dt = std::min(next_time_step(p, c), t_end - t);
     step = dt;
-    kdk_step(p, dt, [] {}, forces);
+    leapfrog.step(p, dt, [] {}, forces);
     t += dt;
   }
   const ExactRiemann exact(left, right, gamma);

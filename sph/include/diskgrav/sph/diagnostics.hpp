@@ -33,6 +33,18 @@ struct RadialProfile {
 };
 RadialProfile azimuthal_average(const Particles& p, double r_max, int bins);
 
+// The flow in the same bins, mass-weighted over the particles of each bin: v_phi, v_r (the mass flux is
+// 2 pi r sigma v_r) and T* = p*/sigma; the motions about the bin's mean flow, their dispersion
+// sqrt(<dv_r^2 + dv_phi^2>) and Reynolds stress <dv_r dv_phi> (alpha = <dv_r dv_phi> / T*); and the
+// torque of the forces on the bin's particles, sum m (x a_y - y a_x) from the accelerations of the last
+// force pass. The SPH pair forces are central, so the torque summed over every bin inside r is the
+// angular momentum per unit time that pressure, viscosity and self-gravity carry out through r
+// (the central body's force has none). Empty bins hold 0.
+struct FlowProfile {
+  std::vector<double> vphi, vr, temperature, dispersion, reynolds, torque;
+};
+FlowProfile flow_profile(const Particles& p, double r_max, int bins);
+
 // Peak of sigma(r) within width/2 of each centre minus the unperturbed Maclaurin sigma there.
 std::vector<double> ring_amplitudes(const RadialProfile& prof, const DiskModel& disk);
 

@@ -4,6 +4,7 @@
 // current velocity field; the closing kick uses the new accelerations.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "diskgrav/sph/particles.hpp"
 
@@ -19,8 +20,16 @@ struct StepCriteria {
 // The largest admissible global step for the current accelerations and signal velocities.
 double next_time_step(const Particles& p, const StepCriteria& c);
 
-// One KDK step of length dt. after_drift runs on the drifted positions (removal of particles);
-// forces recomputes ax, ay, dentropy (and what they depend on) at the drifted positions.
-void kdk_step(Particles& p, double dt, const std::function<void()>& after_drift, const std::function<void()>& forces);
+// The KDK step, with the half-step velocities and entropies kept in buffers made once and reused (no
+// allocation per step once the particle count has been reached).
+class Leapfrog {
+ public:
+  // One step of length dt. after_drift runs on the drifted positions (removal of particles); forces
+  // recomputes ax, ay, dentropy (and what they depend on) at the drifted positions.
+  void step(Particles& p, double dt, const std::function<void()>& after_drift, const std::function<void()>& forces);
+
+ private:
+  std::vector<double> vx_, vy_, a_;  // v and A at the half step, while the force pass sees the predicted ones
+};
 
 }  // namespace diskgrav::sph

@@ -71,6 +71,7 @@ class Simulation {
   Scene scene_;
   DiskModel disk_;
   Hydro hydro_;
+  Leapfrog leapfrog_;
   GravityCoupling gravity_;
   StepCriteria criteria_;
   Diagnostics diagnostics_;
