@@ -152,7 +152,6 @@ def transport(series):
     out["alpha_reynolds_mean"] = {k: float(np.mean(np.array(v)[win])) for k, v in out["alpha_reynolds"].items()}
     out["dispersion_passes_0.05_at"] = {k: next((float(a) for a, d in zip(t, v) if d > 0.05), None)
                                         for k, v in out["dispersion_over_c"].items()}
-
     return out
 
 
