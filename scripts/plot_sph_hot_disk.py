@@ -202,11 +202,13 @@ def analyse(d):
     }
 
 
-def at(row, key, t, series=None):
-    """The value of row[key] (or of the given series) at the record nearest t."""
-    k = min(range(len(row["time"])), key=lambda i: abs(row["time"][i] - t))
-    if series is not None:
-        return series[k]
+def nearest(row, t):
+    """The index of the record nearest time t."""
+    return min(range(len(row["time"])), key=lambda i: abs(row["time"][i] - t))
+
+
+def at(row, key, t):
+    k = nearest(row, t)
     return row[key]["inner"][k] if key == "profile_change" else row[key][k]
 
 
@@ -259,7 +261,7 @@ def table(rows):
                   "|---|" + "---|" * len(t0["radii"]) + "---|---|---|"]
         for r in tr:
             t = r["transport"]
-            disp = [" / ".join(f"{at(r, None, tt, t['dispersion_over_c'][str(x)]):.3f}" if tt <= r["t_end"] + 1e-6 else "-"
+            disp = [" / ".join(f"{t['dispersion_over_c'][str(x)][nearest(r, tt)]:.3f}" if tt <= r["t_end"] + 1e-6 else "-"
                                for tt in (1, 2, 4, 8)) for x in t["radii"]]
             first = " / ".join("-" if v is None else f"{v:.1f}" for v in t["dispersion_passes_0.05_at"].values())
             af = " / ".join(f"{v:.4f}" for v in t["alpha_force_mean"].values())
