@@ -44,18 +44,29 @@ void GravityCoupling::tally(const Particles& p, std::size_t i, double u, Tally& 
   ++t.count;
 }
 
-const SolveReport* GravityCoupling::add_accelerations(Particles& p) {
+const SolveReport* GravityCoupling::add_accelerations(Particles& p, PhaseTimers* run, PhaseTimers* solver) {
   const std::size_t n = p.size();
   const SolveReport* report = nullptr;
+  auto t = PhaseClock::now();
+  const auto lap = [&](std::string_view phase) {
+    const double s = lap_seconds(t);
+    if (run) run->add(phase, s);
+  };
   if (solver_) {
     solver_->deposit({p.x, p.y, p.m});
+    lap("gravity-deposit");
     report = &solver_->solve();
-    solver_->solve_accelerations();
+    if (solver) solver->add(*report);
+    lap("gravity-solve");
+    const SolveReport& accel = solver_->solve_accelerations();
+    if (solver) solver->add(accel);
+    lap("gravity-accelerations");
     points_.resize(n);
     g_.resize(n);
     phi_.resize(n);
     for (std::size_t i = 0; i < n; ++i) points_[i] = {p.x[i], p.y[i]};
     solver_->interpolate(points_, phi_, g_);
+    lap("gravity-interpolate");
   }
   const double mc = central_mass_;
 #pragma omp parallel for schedule(static)
@@ -77,6 +88,7 @@ const SolveReport* GravityCoupling::add_accelerations(Particles& p) {
     p.ax[i] += gx;
     p.ay[i] += gy;
   }
+  lap("gravity-central");
   return report;
 }
 

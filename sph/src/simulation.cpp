@@ -110,22 +110,29 @@ Simulation::Simulation(const Scene& scene)
 }
 
 void Simulation::compute_forces(double dt) {
+  auto t = PhaseClock::now();
   hydro_.density(particles_);
+  timers_.add("density", lap_seconds(t));
   hydro_.viscosity_switch(particles_, dt);
+  if (hydro_.params().cullen_dehnen) timers_.add("viscosity-switch", lap_seconds(t));
   hydro_.forces(particles_);
-  const SolveReport* r = gravity_.add_accelerations(particles_);
+  timers_.add("hydro-forces", lap_seconds(t));
+  const SolveReport* r = gravity_.add_accelerations(particles_, &timers_, &solver_timers_);
   last_iterations_ = r ? r->iterations : 0;
   last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
 }
 
 void Simulation::remove_particles() {
+  auto t = PhaseClock::now();
   gravity_.remove(particles_, state_.accreted, state_.lost,
                   [&](std::size_t i) { return hydro_.specific_energy(particles_, i); });
+  timers_.add("removal", lap_seconds(t));
   if (particles_.size() == 0) throw SolveError("every particle has left the simulation");
 }
 
 void Simulation::initialise() {
+  const auto start = PhaseClock::now();
   // A warm-started solve is only as good as its start: the initial state is solved exactly (the
   // direct method on the same discrete equations), then the run continues in the scene's mode (SOR
   // with a budget or a tolerance) warm-started from that solution.
@@ -175,6 +182,7 @@ void Simulation::initialise() {
     initial_["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
                          {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},
                          {"sigma_rms_glass", glass_.rms_glass}};
+  placement_seconds_ = std::chrono::duration<double>(PhaseClock::now() - start).count();
 }
 
 PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
@@ -239,10 +247,16 @@ Snapshot Simulation::snapshot() const {
 }
 
 double Simulation::step(double limit) {
+  auto t = PhaseClock::now();
+  const double nested = timers_.total();
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
   leapfrog_.step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(dt); });
   state_.time += dt;
   ++state_.step;
+  // The time step, kicks and drift: the step's time less the phases timed inside it.
+  const double s = lap_seconds(t);
+  timers_.add("integrate", s - (timers_.total() - nested));
+  timers_.count_step(particles_.size());
   return dt;
 }
 
@@ -259,6 +273,7 @@ double Simulation::drift_lz() const {
 }
 
 void Simulation::write_output(const std::filesystem::path& out, const std::string& file) {
+  auto t = PhaseClock::now();
   if (!file.empty()) write_snapshot(out / file, snapshot(), omp_get_max_threads());
   nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
   rec["step"] = state_.step;
@@ -283,14 +298,34 @@ void Simulation::write_output(const std::filesystem::path& out, const std::strin
   }
   rec["ring_growth_rate"] = rates;
   records.push_back(std::move(rec));
+  timers_.add("output", lap_seconds(t));  // this write's own time is in the next one's piece
+  series_["timing"].back() = timing_piece();
   write_text_atomically(out / "diagnostics.json", series_.dump(1) + "\n");
+}
+
+nlohmann::json Simulation::timing_piece() const {
+  const double wall = std::chrono::duration<double>(PhaseClock::now() - piece_start_).count();
+  const double stepping = wall - timers_.seconds("output");
+  return {{"first_step", piece_first_step_},
+          {"last_step", state_.step},
+          {"from_time", piece_from_time_},
+          {"to_time", state_.time},
+          {"threads", omp_get_max_threads()},
+          {"placement_seconds", placement_seconds_},
+          {"solver_setup_seconds", gravity_.solver() ? gravity_.solver()->setup_seconds() : 0.0},
+          {"wall_seconds", wall},
+          {"phases", timers_.phases_json()},
+          {"other_seconds", wall - timers_.total()},
+          {"solver_phases", solver_timers_.phases_json()},
+          {"particle_updates", timers_.particle_updates()},
+          {"particle_updates_per_second", stepping > 0 ? timers_.particle_updates() / stepping : 0.0}};
 }
 
 RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   std::filesystem::create_directories(out);
   // The series: kept from an earlier run of this output folder up to the restart time.
   const std::filesystem::path series_path = out / "diagnostics.json";
-  nlohmann::json kept = nlohmann::json::array();
+  nlohmann::json kept = nlohmann::json::array(), timing = nlohmann::json::array();
   if (state_.step > 0 && std::filesystem::exists(series_path)) {
     std::ifstream in(series_path);
     const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
@@ -304,7 +339,17 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
       first.update(initial_);
       initial_ = std::move(first);
     }
+    // and the timing pieces of the earlier calls, all of them (timing is not state: the steps a piece
+    // took past the restart point were run, whatever became of them).
+    if (old.is_object() && old.contains("timing") && old["timing"].is_array()) timing = old["timing"];
   }
+  // This call's piece: its timers start now (initialise() used the same phases: not counted here).
+  timers_ = PhaseTimers{};
+  solver_timers_ = PhaseTimers{};
+  piece_start_ = PhaseClock::now();
+  piece_first_step_ = state_.step;
+  piece_from_time_ = state_.time;
+  timing.push_back(nullptr);
   series_ = {{"scene", scene_.name},
              {"scene_toml", scene_.text},
              {"solver", gravity_.solver() ? std::string(gravity_.solver()->name()) : "none"},
@@ -312,7 +357,8 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
              {"provenance", to_json(collect_provenance(omp_get_max_threads()))},
              {"axes", diagnostics_.axes()},
              {"initial", initial_},
-             {"records", kept}};
+             {"records", kept},
+             {"timing", timing}};
   if (state_.step == 0) write_output(out, "snapshot_0000.h5");
 
   interrupted = false;
@@ -390,7 +436,8 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   std::signal(SIGINT, previous);
   if (progress && tty) fmt::print(stderr, "\n");
   if (status == RunStatus::finished)
-    message_ = fmt::format("t = {} reached in {} steps; outputs in {}", state_.time, state_.step, out.string());
+    message_ = fmt::format("t = {} reached in {} steps ({:.3g} particle updates per second); outputs in {}", state_.time,
+                           state_.step, timing_piece()["particle_updates_per_second"].get<double>(), out.string());
   return status;
 }
 

@@ -74,6 +74,23 @@ with tempfile.TemporaryDirectory() as tmp:
     check(again["initial"].get("restarted_from_time") == 0.03, "restart time in the t = 0 block")
     for k in ("particles", "rings", "rim_clamped_fraction", "mass_on_particles"):
         check(again["initial"].get(k) == series["initial"][k], f"t = 0 block kept across a restart: {k}")
+    # The phase timers: one piece per call, the first run's kept; each piece's steps and particle
+    # updates are those of its records (no particle leaves in this run), and its phases, timed apart,
+    # add up to no more than its wall time (a phase counted twice would break that).
+    steps = {r["time"]: r["step"] for r in series["records"]}
+    pieces = again.get("timing", [])
+    check([(p["first_step"], p["last_step"]) for p in pieces] == [(0, steps[0.06]), (steps[0.03], steps[0.06])],
+          f"timing pieces {[(p['first_step'], p['last_step']) for p in pieces]}")
+    check(len({r["particles"] for r in series["records"]}) == 1, "no particle left the small run")
+    for p in pieces:
+        n = series["records"][0]["particles"]
+        check(p["particle_updates"] == n * (p["last_step"] - p["first_step"]), f"particle updates {p['particle_updates']}")
+        phases = p["phases"]
+        check({"density", "hydro-forces", "gravity-solve", "integrate", "output"} <= phases.keys(), f"phases {phases}")
+        check(all(s >= 0 for s in phases.values()) and p["other_seconds"] >= 0, f"phase times {phases}")
+        check(sum(phases.values()) <= p["wall_seconds"], "phases within the wall time")
+        check(set(p["solver_phases"]) >= {"forward-rows", "inverse-rows"}, f"solver phases {p['solver_phases']}")
+        check(p["particle_updates_per_second"] > 0, "particle updates per second")
 
     # Restart in place with other output times, one of them before the restart time: the run goes on
     # to the next one after it and numbers its snapshots on from the restart's.

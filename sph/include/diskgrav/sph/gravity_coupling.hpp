@@ -12,6 +12,7 @@
 
 #include "diskgrav/gravity_solver.hpp"
 #include "diskgrav/sph/particles.hpp"
+#include "diskgrav/sph/phase_timers.hpp"
 
 namespace diskgrav::sph {
 
@@ -43,7 +44,9 @@ class GravityCoupling {
   std::size_t remove(Particles& p, Tally& accreted, Tally& lost, SpecificEnergy&& u);
 
   // Adds g = g_self + g_central to ax, ay and stores phi_self, phi_central. Returns the solve report.
-  const SolveReport* add_accelerations(Particles& p);
+  // With timers: the wall seconds of gravity-deposit, -solve, -accelerations, -interpolate and
+  // -central are added to `run`, the solver's own phases of both solves to `solver`.
+  const SolveReport* add_accelerations(Particles& p, PhaseTimers* run = nullptr, PhaseTimers* solver = nullptr);
 
  private:
   void tally(const Particles& p, std::size_t i, double u, Tally& t) const;

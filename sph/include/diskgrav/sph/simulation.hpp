@@ -13,6 +13,7 @@
 #include "diskgrav/sph/hydro.hpp"
 #include "diskgrav/sph/integrator.hpp"
 #include "diskgrav/sph/initial_conditions.hpp"
+#include "diskgrav/sph/phase_timers.hpp"
 #include "diskgrav/sph/scene.hpp"
 #include "diskgrav/sph/snapshot.hpp"
 
@@ -36,7 +37,9 @@ class Simulation {
   void restore(const Snapshot& snapshot);
 
   // Steps to the scene's t_end (or run.max_steps), writing snapshot_NNNN.h5 at every output time and
-  // out/diagnostics.json after each. `progress`: a line on stderr every few seconds.
+  // out/diagnostics.json after each. `progress`: a line on stderr every few seconds. The series'
+  // "timing" gains one piece for this call: its steps, wall seconds per phase, particle updates per
+  // second (the pieces of earlier calls on the same folder, before a restart, are kept).
   RunStatus run(const std::filesystem::path& out, bool progress);
   // The message of the last run: why it stopped, where the outputs are.
   const std::string& message() const { return message_; }
@@ -65,6 +68,8 @@ class Simulation {
   void remove_particles();
   // A snapshot named `file` (none if empty) and a diagnostics record, diagnostics.json rewritten.
   void write_output(const std::filesystem::path& out, const std::string& file);
+  // This run() call's timing piece, as it stands.
+  nlohmann::json timing_piece() const;
   double drift_energy() const;
   double drift_lz() const;
 
@@ -83,6 +88,12 @@ class Simulation {
   long last_iterations_ = 0;
   double last_residual_ = 0;  // the solver's relative residual after the last step's solve
   std::string message_;
+  // Phase timers of this run() call (the steps' phases; the gravity solver's own phases apart), when
+  // it started, and the wall seconds initialise() took (0 after a restart).
+  PhaseTimers timers_, solver_timers_;
+  PhaseClock::time_point piece_start_{};
+  std::int64_t piece_first_step_ = 0;
+  double piece_from_time_ = 0, placement_seconds_ = 0;
 };
 
 }  // namespace diskgrav::sph
