@@ -77,11 +77,12 @@ int Hydro::density(Particles& p) {
       double h = p.h[i], s = 0, ds = 0;
       int iterations = 0;
       bool converged = false;
-      // Newton on f(h) = sigma(h) - m eta^2 / h^2 over candidates within 1.25 h; gather again when h
-      // outgrows them. f' = dsigma/dh + 2 m eta^2 / h^3 > 0 away from pathological configurations;
-      // steps are limited to a factor 1.3 either way.
+      // Newton on f(h) = sigma(h) - m eta^2 / h^2 over candidates within 1.1 h; gather again when h
+      // outgrows them (a step changes h by far less). f' = dsigma/dh + 2 m eta^2 / h^3 > 0 away from
+      // pathological configurations; steps are limited to a factor 1.3 either way. The candidates
+      // beyond h add exact zeros, so the sums, and h, do not depend on the reach.
       for (int gather = 0; gather < 40 && !converged; ++gather) {
-        const double reach = 1.25 * h;
+        const double reach = 1.1 * h;
         nb.clear();
         cells_.query(xi, yi, reach, false, nb);
         dist.resize(nb.size());
@@ -113,22 +114,19 @@ int Hydro::density(Particles& p) {
       }
       if (!converged) failed = true;
       worst = std::max(worst, iterations);
-      // Final sums at the converged h: sigma, Omega, div v and curl v (sigma_i div v_i =
-      // -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the cross product).
+      // The converged h is the last iteration's, so s and ds are its sigma and dsigma/dh. Then div v
+      // and curl v (sigma_i div v_i = -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the
+      // cross product).
       double dv = 0, cv = 0;
-      s = 0;
-      ds = 0;
-      for (std::size_t j : nb) {
-        const double dx = xi - p.x[j], dy = yi - p.y[j], r = std::sqrt(dx * dx + dy * dy);
-        if (r >= h) continue;
-        s += p.m[j] * WendlandC2::w(r, h);
-        ds += p.m[j] * WendlandC2::dw_dh(r, h);
-        if (r > 0) {
-          const double g = WendlandC2::dw_dr(r, h) / r;
-          const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
-          dv += p.m[j] * g * (vx * dx + vy * dy);
-          cv += p.m[j] * g * (vx * dy - vy * dx);
-        }
+      for (std::size_t k = 0; k < nb.size(); ++k) {
+        const double r = dist[k];
+        if (r >= h || r == 0) continue;
+        const std::size_t j = nb[k];
+        const double dx = xi - p.x[j], dy = yi - p.y[j];
+        const double g = WendlandC2::dw_dr(r, h) / r;
+        const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
+        dv += mass[k] * g * (vx * dx + vy * dy);
+        cv += mass[k] * g * (vx * dy - vy * dx);
       }
       p.h[i] = h;
       p.sigma[i] = s;
