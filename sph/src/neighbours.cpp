@@ -8,9 +8,6 @@ namespace diskgrav::sph {
 
 void CellList::build(std::span<const double> x, std::span<const double> y, std::span<const double> h,
                      double cell) {
-  x_ = x;
-  y_ = y;
-  h_ = h;
   const std::size_t n = x.size();
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
   if (n > 0) {
@@ -34,18 +31,26 @@ void CellList::build(std::span<const double> x, std::span<const double> y, std::
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
   start_.assign(cells + 1, 0);
   hmax_.assign(cells, 0.0);
-  std::vector<std::size_t> cell_of(n);
+  cell_of_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const int ci = std::min(nx_ - 1, static_cast<int>((x[i] - x0_) / cell_));
     const int cj = std::min(ny_ - 1, static_cast<int>((y[i] - y0_) / cell_));
-    cell_of[i] = static_cast<std::size_t>(cj) * nx_ + ci;
-    ++start_[cell_of[i] + 1];
-    hmax_[cell_of[i]] = std::max(hmax_[cell_of[i]], h[i]);
+    cell_of_[i] = static_cast<std::size_t>(cj) * nx_ + ci;
+    ++start_[cell_of_[i] + 1];
+    hmax_[cell_of_[i]] = std::max(hmax_[cell_of_[i]], h[i]);
   }
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   order_.resize(n);
-  std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of[i]]++] = i;
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
+  xs_.resize(n);
+  ys_.resize(n);
+  hs_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    xs_[k] = x[order_[k]];
+    ys_[k] = y[order_[k]];
+    hs_[k] = h[order_[k]];
+  }
   list_wide_cells();
 }
 
@@ -78,9 +83,8 @@ void CellList::query(double xi, double yi, double radius, bool symmetric, std::v
     const double cell_reach = symmetric ? std::max(radius, hmax_[c]) : radius;
     if (start_[c] == start_[c + 1] || d2 >= cell_reach * cell_reach) return;
     for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) {
-      const std::size_t j = order_[k];
-      const double ddx = xi - x_[j], ddy = yi - y_[j], dj2 = ddx * ddx + ddy * ddy;
-      if (dj2 < r2 || (symmetric && dj2 < h_[j] * h_[j])) out.push_back(j);
+      const double ddx = xi - xs_[k], ddy = yi - ys_[k], dj2 = ddx * ddx + ddy * ddy;
+      if (dj2 < r2 || (symmetric && dj2 < hs_[k] * hs_[k])) out.push_back(order_[k]);
     }
   };
   const auto gap = [&](double lo, double p) { return std::max({0.0, lo - p, p - lo - cell_}); };

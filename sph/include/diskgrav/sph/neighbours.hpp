@@ -32,10 +32,13 @@ class CellList {
   // every query's neighbour order that of a box over all cells.
   void list_wide_cells();
 
-  std::span<const double> x_, y_, h_;
   double cell_ = 1, x0_ = 0, y0_ = 0;
   int nx_ = 0, ny_ = 0;
   std::vector<std::size_t> start_, order_;  // cell c holds order_[start_[c] .. start_[c+1])
+  // x, y and h in the order of order_: a query reads its cells' members contiguously, not scattered
+  // over the particle arrays (the search was a third of a step's time, most of it cache misses).
+  std::vector<double> xs_, ys_, hs_;
+  std::vector<std::size_t> cell_of_, fill_;  // build()'s work arrays, kept so a rebuild allocates nothing
   std::vector<double> hmax_;                // the largest h in each cell
   std::vector<std::size_t> wide_;           // cells listed apart, by index
   double h_box_ = 0;                        // the largest h of any cell not listed
