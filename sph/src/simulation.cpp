@@ -298,7 +298,7 @@ void Simulation::write_output(const std::filesystem::path& out, const std::strin
   }
   rec["ring_growth_rate"] = rates;
   records.push_back(std::move(rec));
-  timers_.add("output", lap_seconds(t));  // this write's own time is in the next one's piece
+  timers_.add("output", lap_seconds(t));  // the dump and write below fall under other_seconds
   series_["timing"].back() = timing_piece();
   write_text_atomically(out / "diagnostics.json", series_.dump(1) + "\n");
 }
