@@ -3,6 +3,7 @@
 docs/sph.md "Timing"), per step, into OUT/cost.md (the table), OUT/cost.json (every run's piece, scene
 hash, particles, threads, commit) and OUT/cost.png (seconds per step, stacked by phase).
 Usage: plot_sph_cost.py OUT RUN_DIR [RUN_DIR ...]"""
+import io
 import json
 import os
 import sys
@@ -94,11 +95,10 @@ def chart(rows, path):
     ax.legend(fontsize=8, loc="lower right")
     ax.set_title("SPH step by phase (the runs' own timers, scripts/sph-cost)")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=110)
     plt.close(fig)
-    with open(path + ".tmp.png", "rb") as f:
-        write_atomically(path, f.read())
-    os.unlink(path + ".tmp.png")
+    write_atomically(path, png.getvalue())
 
 
 def main():

@@ -23,12 +23,7 @@ class PhaseTimers {
   double seconds(std::string_view name) const;
   double total() const;  // of every phase
   // One step done on `particles` particles.
-  void count_step(std::size_t particles) {
-    ++steps_;
-    updates_ += static_cast<double>(particles);
-  }
-
-  long steps() const { return steps_; }
+  void count_step(std::size_t particles) { updates_ += static_cast<double>(particles); }
   double particle_updates() const { return updates_; }
   // {"name": seconds, ...}.
   nlohmann::json phases_json() const;
@@ -36,7 +31,6 @@ class PhaseTimers {
  private:
   std::array<PhaseTime, max_phases> phase_{};
   std::size_t phases_ = 0;
-  long steps_ = 0;
   double updates_ = 0;
 };
 
