@@ -228,16 +228,18 @@ void BasicCartesianSolver<Real>::deposit(const ParticleView& p) {
   check_particle_arrays(p);
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   Real* w = work_.data();
-  for (std::size_t j = 0; j < ny; ++j) std::fill_n(w + padded(j, 0), nx, Real(0));
+  rows_.build(grid_, p, threads_);
   const double inv_area = 1 / grid_.cell_area();
-  for (std::size_t n = 0; n < p.m.size(); ++n) {
-    const CicStencil s = particle_stencil(grid_, p, n);
-    const double q = p.m[n] * inv_area;
-    Real* c = w + padded(s.j, s.i);
-    c[0] += q * s.w00();
-    c[1] += q * s.w10();
-    c[stride_] += q * s.w01();
-    c[stride_ + 1] += q * s.w11();
+  // Row by row on threads, each cell's charges added in particle order (CicRows).
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t j = 0; j < ny; ++j) {
+    Real* row = w + padded(j, 0);
+    std::fill_n(row, nx, Real(0));
+    rows_.for_each_in_row(j, [&](std::size_t n, const CicStencil& s, bool upper) {
+      const double q = p.m[n] * inv_area;
+      row[s.i] += q * (upper ? s.w01() : s.w00());
+      row[s.i + 1] += q * (upper ? s.w11() : s.w10());
+    });
   }
   finish_load();
 }
@@ -413,14 +415,21 @@ void BasicCartesianSolver<Real>::interpolate(std::span<const Vec2> points, std::
                                   std::span<Vec2> g) const {
   if (phi.size() != points.size() || g.size() != points.size())
     throw std::invalid_argument("interpolate: output spans differ in length from the points");
-  for (std::size_t n = 0; n < points.size(); ++n) {
+  const std::size_t np = points.size();
+  std::size_t bad = np;  // the first point outside: its error is raised after the loop
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : bad)
+  for (std::size_t n = 0; n < np; ++n) {
     const auto s = cic_stencil(grid_, points[n].x, points[n].y);
-    if (!s)
-      throw InputError("point (" + std::to_string(points[n].x) + ", " + std::to_string(points[n].y) +
-                       ") lies outside the interpolation region spanned by the outermost cell centres");
+    if (!s) {
+      bad = std::min(bad, n);
+      continue;
+    }
     phi[n] = s->interpolate(phi_.data(), grid_.nx);
     g[n] = {s->interpolate(gx_.data(), grid_.nx), s->interpolate(gy_.data(), grid_.nx)};
   }
+  if (bad < np)
+    throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
+                     ") lies outside the interpolation region spanned by the outermost cell centres");
 }
 
 std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, const CartesianOptions& options) {

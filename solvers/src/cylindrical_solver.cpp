@@ -910,11 +910,15 @@ void CylindricalSolver::interpolate(std::span<const Vec2> points, std::span<doub
   if (phi.size() != points.size() || g.size() != points.size())
     throw std::invalid_argument("interpolate: output spans differ in length from the points");
   const int nr = grid().nr;
-  for (std::size_t n = 0; n < points.size(); ++n) {
+  const std::size_t np = points.size();
+  std::size_t bad = np;  // the first point outside: its error is raised after the loop
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : bad)
+  for (std::size_t n = 0; n < np; ++n) {
     const auto s = cylindrical_cic_stencil(grid(), points[n].x, points[n].y);
-    if (!s)
-      throw InputError("point (" + std::to_string(points[n].x) + ", " + std::to_string(points[n].y) +
-                       ") lies outside the interpolation region r <= r_{nr-1}");
+    if (!s) {
+      bad = std::min(bad, n);
+      continue;
+    }
     phi[n] = s->interpolate(phi_.data());
     Vec2 sum;
     for (int q = 0; q < 4; ++q) {
@@ -925,6 +929,9 @@ void CylindricalSolver::interpolate(std::span<const Vec2> points, std::span<doub
     }
     g[n] = sum;
   }
+  if (bad < np)
+    throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
+                     ") lies outside the interpolation region r <= r_{nr-1}");
 }
 
 }  // namespace diskgrav

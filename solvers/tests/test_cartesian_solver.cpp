@@ -180,6 +180,45 @@ TEST(CartesianSolver, DepositOutsideTheGridIsRefused) {
   EXPECT_THROW(solver.deposit({x, y, m}), SolveError);
 }
 
+// The deposit runs row by row on threads (CicRows) but must add every cell's charges in particle order,
+// as a serial loop does: the loaded grid, and so phi, bit for bit those of the serial sums, on 1 and 3
+// threads. 4000 particles in random order put about 5 in each cell, from all four stencil roles.
+TEST(CartesianSolver, ThreadedDepositIsTheSerialDepositBitForBit) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(grid37x23.xc(0), grid37x23.xc(grid37x23.nx - 1)),
+      uy(grid37x23.yc(0), grid37x23.yc(grid37x23.ny - 1)), um(0.1, 1.0);
+  std::vector<double> x(4000), y(4000), m(4000);
+  for (std::size_t n = 0; n < m.size(); ++n) {
+    x[n] = ux(rng);
+    y[n] = uy(rng);
+    m[n] = um(rng);
+  }
+  std::vector<double> serial(grid37x23.cells(), 0.0);
+  const double inv_area = 1 / grid37x23.cell_area();
+  for (std::size_t n = 0; n < m.size(); ++n) {
+    const CicStencil s = *cic_stencil(grid37x23, x[n], y[n]);
+    const double q = m[n] * inv_area;
+    double* c = serial.data() + static_cast<std::size_t>(s.j) * grid37x23.nx + s.i;
+    c[0] += q * s.w00();
+    c[1] += q * s.w10();
+    c[grid37x23.nx] += q * s.w01();
+    c[grid37x23.nx + 1] += q * s.w11();
+  }
+  for (int threads : {1, 3}) {
+    auto o = options_for(KernelKind::paper);
+    o.threads = threads;
+    CartesianSolver solver(grid37x23, o);
+    solver.load_grid(serial);
+    solver.solve();
+    const std::vector<double> want(solver.phi().begin(), solver.phi().end());
+    solver.deposit({x, y, m});
+    solver.solve();
+    std::size_t differ = 0;
+    for (std::size_t c = 0; c < want.size(); ++c) differ += solver.phi()[c] != want[c];
+    EXPECT_EQ(differ, 0u) << threads << " threads";
+  }
+}
+
 TEST(CartesianSolver, BadDensityIsRefused) {
   CartesianSolver solver(grid37x23, options_for(KernelKind::paper));
   auto s = random_density(grid37x23, 5);

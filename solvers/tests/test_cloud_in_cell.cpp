@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "diskgrav/cloud_in_cell.hpp"
 
@@ -35,6 +37,25 @@ TEST(CloudInCell, PointsWhoseCloudLeavesTheGridHaveNoStencil) {
   EXPECT_FALSE(cic_stencil(g, 0.0, 0.49));
   EXPECT_FALSE(cic_stencil(g, std::nan(""), 0.0));
   EXPECT_TRUE(cic_stencil(g, g.xc(g.nx - 1), g.yc(g.ny - 1)));
+}
+
+// The stencils are made on threads, but the error names the first bad particle, as a serial loop would.
+TEST(CicRows, TheFirstBadParticleIsNamed) {
+  std::vector<double> x(64, 0.1), y(64, 0.1), m(64, 1.0);
+  x[40] = 5.0;   // outside
+  m[50] = -1.0;  // negative mass
+  CicRows rows;
+  const auto message = [&] {
+    try {
+      rows.build(g, {x, y, m}, 3);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message().find("particle 40 "), std::string::npos) << message();
+  m[30] = std::nan("");
+  EXPECT_NE(message().find("particle 30 has mass"), std::string::npos) << message();
 }
 
 }  // namespace
