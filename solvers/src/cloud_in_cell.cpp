@@ -38,25 +38,19 @@ CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::
   return *s;
 }
 
-void CicRows::build(const CartesianGrid& g, const ParticleView& p, int threads) {
+void particle_stencils(const CartesianGrid& g, const ParticleView& p, int threads, std::vector<CicStencil>& out) {
   const std::size_t n = p.m.size();
-  stencil_.resize(n);
-  std::size_t bad = n;  // the first particle without a stencil: its error is raised after the loop
+  out.resize(n);
+  std::size_t bad = n;  // no throwing inside the threads: the first bad particle is found again after
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
   for (std::size_t k = 0; k < n; ++k) {
     const auto s = cic_stencil(g, p.x[k], p.y[k]);
     if (s && std::isfinite(p.m[k]) && p.m[k] >= 0)
-      stencil_[k] = *s;
+      out[k] = *s;
     else
       bad = std::min(bad, k);
   }
   if (bad < n) particle_stencil(g, p, bad);  // throws
-  start_.assign(static_cast<std::size_t>(g.ny) + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) ++start_[stencil_[k].j + 1];
-  for (std::size_t j = 0; j + 1 < start_.size(); ++j) start_[j + 1] += start_[j];
-  fill_.assign(start_.begin(), start_.end() - 1);
-  order_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) order_[fill_[stencil_[k].j]++] = k;
 }
 
 }  // namespace diskgrav

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+
+#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 
@@ -38,6 +41,28 @@ std::optional<CylindricalStencil> cylindrical_cic_stencil(const CylindricalGrid&
   s.cell = {at((k0 + shift) % g.nphi, ia), at((k1 + shift) % g.nphi, ia), at(k0, ib), at(k1, ib)};
   s.weight = {(1 - w) * (1 - fp), (1 - w) * fp, w * (1 - fp), w * fp};
   return s;
+}
+
+void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView& p, int threads,
+                                   std::vector<CylindricalStencil>& out) {
+  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
+    throw InputError("particle arrays x, y, m differ in length");
+  const std::size_t n = p.m.size();
+  out.resize(n);
+  std::size_t bad = n;  // no throwing inside the threads: the first bad particle is reported after
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto s = std::isfinite(p.m[k]) && p.m[k] >= 0 ? cylindrical_cic_stencil(g, p.x[k], p.y[k]) : std::nullopt;
+    if (s)
+      out[k] = *s;
+    else
+      bad = std::min(bad, k);
+  }
+  if (bad == n) return;
+  if (!std::isfinite(p.m[bad]) || p.m[bad] < 0)
+    throw InputError("particle " + std::to_string(bad) + " has mass " + std::to_string(p.m[bad]));
+  throw SolveError("particle " + std::to_string(bad) + " at (" + std::to_string(p.x[bad]) + ", " +
+                   std::to_string(p.y[bad]) + ") deposits mass outside the grid (r > r_{nr-1})");
 }
 
 }  // namespace diskgrav

@@ -872,20 +872,22 @@ void CylindricalSolver::load_grid(std::span<const double> sigma) {
 }
 
 void CylindricalSolver::deposit(const ParticleView& p) {
-  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
-    throw InputError("particle arrays x, y, m differ in length");
+  cylindrical_particle_stencils(grid(), p, threads_, stencils_);
+  const std::size_t nr = static_cast<std::size_t>(grid().nr), nphi = static_cast<std::size_t>(grid().nphi);
+  // By ring on threads, each cell's charges added in particle order (line_buckets.hpp): a cloud spans
+  // rings ia and ia + 1 (an axis cloud ring 0 alone), so ring i takes the cells of its own that the
+  // particles of rings i and i - 1 hold.
+  rings_.build(stencils_.size(), nr, [&](std::size_t n) { return stencils_[n].cell[0] % nr; });
   double* s = sigma_.data();
-  std::fill_n(s, sigma_.size(), 0.0);
-  const int nr = grid().nr;
-  for (std::size_t n = 0; n < p.m.size(); ++n) {
-    if (!std::isfinite(p.m[n]) || p.m[n] < 0)
-      throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
-    const auto st = cylindrical_cic_stencil(grid(), p.x[n], p.y[n]);
-    if (!st)
-      throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
-                       std::to_string(p.y[n]) + ") deposits mass outside the grid (r > r_{nr-1})");
-    for (int q = 0; q < 4; ++q)
-      s[st->cell[q]] += p.m[n] * st->weight[q] / grid().cell_area(static_cast<int>(st->cell[q] % nr));
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < nr; ++i) {
+    for (std::size_t k = 0; k < nphi; ++k) s[k * nr + i] = 0;
+    const double area = grid().cell_area(static_cast<int>(i));
+    rings_.for_each_reaching(i, [&](std::size_t n, bool) {
+      const CylindricalStencil& st = stencils_[n];
+      for (int q = 0; q < 4; ++q)
+        if (st.cell[q] % nr == i) s[st.cell[q]] += p.m[n] * st.weight[q] / area;
+    });
   }
   finish_load();
 }

@@ -180,8 +180,8 @@ TEST(CartesianSolver, DepositOutsideTheGridIsRefused) {
   EXPECT_THROW(solver.deposit({x, y, m}), SolveError);
 }
 
-// The deposit runs row by row on threads (CicRows) but must add every cell's charges in particle order,
-// as a serial loop does: the loaded grid, and so phi, bit for bit those of the serial sums, on 1 and 3
+// The deposit runs row by row on threads (line_buckets.hpp) but must add every cell's charges in particle order,
+// as a serial loop does: the loaded grid, and so phi, bit for bit those of the serial sums, on 1 and 2
 // threads. 4000 particles in random order put about 5 in each cell, from all four stencil roles.
 TEST(CartesianSolver, ThreadedDepositIsTheSerialDepositBitForBit) {
   std::mt19937 rng(11);
@@ -204,7 +204,7 @@ TEST(CartesianSolver, ThreadedDepositIsTheSerialDepositBitForBit) {
     c[grid37x23.nx] += q * s.w01();
     c[grid37x23.nx + 1] += q * s.w11();
   }
-  for (int threads : {1, 3}) {
+  for (int threads : {1, 2}) {
     auto o = options_for(KernelKind::paper);
     o.threads = threads;
     CartesianSolver solver(grid37x23, o);

@@ -40,14 +40,14 @@ TEST(CloudInCell, PointsWhoseCloudLeavesTheGridHaveNoStencil) {
 }
 
 // The stencils are made on threads, but the error names the first bad particle, as a serial loop would.
-TEST(CicRows, TheFirstBadParticleIsNamed) {
+TEST(CloudInCell, TheFirstBadParticleIsNamed) {
   std::vector<double> x(64, 0.1), y(64, 0.1), m(64, 1.0);
   x[40] = 5.0;   // outside
   m[50] = -1.0;  // negative mass
-  CicRows rows;
+  std::vector<CicStencil> stencils;
   const auto message = [&] {
     try {
-      rows.build(g, {x, y, m}, 3);
+      particle_stencils(g, {x, y, m}, 3, stencils);
     } catch (const std::exception& e) {
       return std::string(e.what());
     }

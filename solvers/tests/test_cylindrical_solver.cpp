@@ -497,6 +497,37 @@ TEST(CylindricalSolver, MassReachingTheOuterRingIsRefused) {
 
 // ---- Cloud in cell ----
 
+// The deposit runs ring by ring on threads (line_buckets.hpp) but must add every cell's charges in
+// particle order, as a serial loop does: the loaded sigma bit for bit the serial sums, on 1 and 3
+// threads. 3000 particles in random order, a tenth of them inside the axis ring's centre circle,
+// whose clouds reach across the axis.
+TEST(CylindricalCic, ThreadedDepositIsTheSerialDepositBitForBit) {
+  const CylindricalGrid g{12, 16, 1.0 / 12};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> x(3000), y(3000), m(3000);
+  for (std::size_t n = 0; n < m.size(); ++n) {
+    const double r = (n % 10 == 0 ? g.rc(0) : g.rc(g.nr - 1)) * u(rng), phi = 2 * pi * u(rng);
+    x[n] = r * std::cos(phi);
+    y[n] = r * std::sin(phi);
+    m[n] = 0.1 + u(rng);
+  }
+  std::vector<double> serial(static_cast<std::size_t>(g.nr) * g.nphi, 0.0);
+  for (std::size_t n = 0; n < m.size(); ++n) {
+    const CylindricalStencil s = *cylindrical_cic_stencil(g, x[n], y[n]);
+    for (int q = 0; q < 4; ++q) serial[s.cell[q]] += m[n] * s.weight[q] / g.cell_area(static_cast<int>(s.cell[q] % g.nr));
+  }
+  for (int threads : {1, 3}) {
+    auto o = test_options();
+    o.threads = threads;
+    CylindricalSolver solver(g, o);
+    solver.deposit({x, y, m});
+    std::size_t differ = 0;
+    for (std::size_t c = 0; c < serial.size(); ++c) differ += solver.density()[c] != serial[c];
+    EXPECT_EQ(differ, 0u) << threads << " threads";
+  }
+}
+
 TEST(CylindricalCic, UniformDepositIsUniformIncludingAxisRing) {
   const CylindricalGrid g{16, 32, 1.0 / 16};
   CylindricalSolver solver(g, test_options());
@@ -635,6 +666,8 @@ TEST(CylindricalSolver, InvalidOptionsAreRefused) {
   EXPECT_THROW(solver.load_grid(sigma), InputError);
   const double x[] = {0.0, 0.99}, y[] = {0.0, 0.0}, m[] = {1.0, 1.0};
   EXPECT_THROW(solver.deposit({x, y, m}), SolveError);
+  const double mm[] = {-1.0, 1.0};
+  EXPECT_THROW(solver.deposit({x, y, mm}), InputError);  // the first bad particle's error: its mass
 }
 
 }  // namespace

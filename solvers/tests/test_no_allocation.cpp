@@ -74,7 +74,9 @@ TEST_P(Solves, SecondAndLaterSolvesAllocateNothing) {
   std::vector<double> sigma(g.cells());
   for (std::size_t c = 0; c < sigma.size(); ++c) sigma[c] = 1.0 + std::sin(0.1 * c);
   const double x[] = {0.1, -0.2}, y[] = {0.3, 0.05}, m[] = {0.5, 0.25};
-  // Warm-up: thread pools and lazily created state exist after the first solve.
+  // Warm-up: thread pools and lazily created state exist after the first solve; the first deposit sizes
+  // its stencil and row buffers.
+  solver.deposit({x, y, m});
   solver.load_grid(sigma);
   solver.solve();
   solver.solve_accelerations();
@@ -121,6 +123,7 @@ TEST(Solves, CylindricalSorSolvesAllocateNothing) {
       sigma[k * g.nr + i] = r < 0.7 ? (1 - r / 0.7) * (1 + 0.2 * std::cos(2 * g.phic(k))) : 0.0;
     }
   const double x[] = {0.1, -0.2}, y[] = {0.3, 0.05}, m[] = {0.5, 0.25};
+  solver.deposit({x, y, m});  // the first deposit sizes its stencil and ring buffers
   solver.load_grid(sigma);
   solver.solve();
   solver.solve_accelerations();

@@ -14,6 +14,7 @@
 #include "diskgrav/cloud_in_cell.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/green_kernel.hpp"
+#include "diskgrav/line_buckets.hpp"
 #include "diskgrav/gravity_solver.hpp"
 
 namespace diskgrav {
@@ -104,7 +105,8 @@ class BasicCartesianSolver final : public GravitySolver {
   CartesianGrid grid_;
   CartesianOptions options_;
   int threads_ = 1;
-  CicRows rows_;             // the deposit's stencils by row
+  std::vector<CicStencil> stencils_;  // the deposit's, by particle
+  LineBuckets rows_;                   // and the particles by row
   std::size_t stride_ = 0;   // doubles per padded row: 2 (nx + 1)
   std::size_t padded_rows_ = 0;  // 2 ny
   using Buffer = BasicFftwBuffer<Real>;

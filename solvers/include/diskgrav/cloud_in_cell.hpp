@@ -37,31 +37,8 @@ void check_particle_arrays(const ParticleView& p);
 // SolveError when its cloud would reach past the grid.
 CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::size_t n);
 
-// The particles' stencils grouped by their lower row j, each row's particles in index order (a stable
-// counting sort). Row j of the grid receives mass only from the particles of rows j (weights w00, w10)
-// and j - 1 (w01, w11): merging those two lists by index, one thread per row adds every cell's
-// contributions in the particle order of a serial deposit, so the sums are the serial sums bit for bit
-// on any thread count. The arrays are kept between deposits (no allocation once sized).
-class CicRows {
- public:
-  // Stencils of all particles, on `threads` threads; particle_stencil's error for the first bad one.
-  void build(const CartesianGrid& g, const ParticleView& p, int threads);
-  // Calls add(n, s, upper) for every particle n whose cloud reaches row j, in index order; upper: the
-  // particle lies in row j - 1 and row j holds its w01, w11 cells.
-  template <class Add>
-  void for_each_in_row(std::size_t j, Add&& add) const {
-    std::size_t a = start_[j], b = j > 0 ? start_[j - 1] : 0;
-    const std::size_t a_end = start_[j + 1], b_end = j > 0 ? start_[j] : 0;
-    while (a < a_end || b < b_end) {
-      const bool upper = a == a_end || (b < b_end && order_[b] < order_[a]);
-      const std::size_t n = upper ? order_[b++] : order_[a++];
-      add(n, stencil_[n], upper);
-    }
-  }
-
- private:
-  std::vector<CicStencil> stencil_;
-  std::vector<std::size_t> start_, fill_, order_;  // row j holds order_[start_[j] .. start_[j+1])
-};
+// particle_stencil of every particle into out (resized), on `threads` threads; the error, if any, is
+// the first bad particle's, as in a serial loop.
+void particle_stencils(const CartesianGrid& g, const ParticleView& p, int threads, std::vector<CicStencil>& out);
 
 }  // namespace diskgrav

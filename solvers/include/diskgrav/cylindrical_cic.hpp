@@ -5,7 +5,9 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
+#include "diskgrav/gravity_solver.hpp"
 #include "diskgrav/grid.hpp"
 
 namespace diskgrav {
@@ -33,5 +35,10 @@ struct CylindricalStencil {
 // The stencil of (x, y), or nothing if the point lies beyond the outermost ring's centres
 // (r > r_{nr-1}, where its cloud would reach past the grid) or is not finite. nphi must be even.
 std::optional<CylindricalStencil> cylindrical_cic_stencil(const CylindricalGrid& g, double x, double y);
+
+// The stencil of every particle into out (resized), on `threads` threads: InputError for a non-finite
+// or negative mass, SolveError for mass beyond the grid, naming the first bad particle.
+void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView& p, int threads,
+                                   std::vector<CylindricalStencil>& out);
 
 }  // namespace diskgrav

@@ -12,9 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include "diskgrav/cylindrical_cic.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/gravity_solver.hpp"
 #include "diskgrav/harmonic_exchange.hpp"
+#include "diskgrav/line_buckets.hpp"
 #include "diskgrav/multipole_boundary.hpp"
 
 namespace diskgrav {
@@ -195,6 +197,8 @@ class CylindricalSolver final : public GravitySolver {
   int part_ = 0;                       // this process
   std::vector<double> status_records_;  // share_statuses()' buffer
   std::vector<Scratch> scratch_;
+  std::vector<CylindricalStencil> stencils_;  // the deposit's, by particle
+  LineBuckets rings_;                         // and the particles by ring
   FftwBuffer sigma_, sigma_hat_;  // sigma a[k*nr + i]; its spectrum [m][i] complex
   FftwBuffer side_, side_hat_;    // side values a[k*nz + j]; spectrum [m][j]
   FftwBuffer top_, top_hat_;      // top values a[k*nr + i]; spectrum [m][i]
