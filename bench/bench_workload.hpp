@@ -120,7 +120,8 @@ void BM_Deposit(benchmark::State& state) {
   }
   state.counters["particles_per_second"] =
       benchmark::Counter(static_cast<double>(p.m.size()), benchmark::Counter::kIsIterationInvariantRate);
-  set_counters(state, static_cast<double>(solver.cell_count()), memory, 1, std::string(solver.name()) + " " + solver.options());
+  set_counters(state, static_cast<double>(solver.cell_count()), memory, Fftw::resolve_threads(0),
+               std::string(solver.name()) + " " + solver.options());
 }
 
 template <class Solver>
@@ -139,7 +140,8 @@ void BM_Interpolate(benchmark::State& state) {
   }
   state.counters["particles_per_second"] =
       benchmark::Counter(static_cast<double>(p.m.size()), benchmark::Counter::kIsIterationInvariantRate);
-  set_counters(state, static_cast<double>(solver.cell_count()), memory, 1, std::string(solver.name()) + " " + solver.options());
+  set_counters(state, static_cast<double>(solver.cell_count()), memory, Fftw::resolve_threads(0),
+               std::string(solver.name()) + " " + solver.options());
 }
 
 }  // namespace diskgrav::bench
