@@ -66,8 +66,8 @@ int Hydro::density(Particles& p) {
   cells_.build(p.x, p.y, p.h, median_h(p.h));
   const double eta2 = params_.eta * params_.eta, gamma = params_.gamma;
   int worst = 0;
-  bool failed = false;
-#pragma omp parallel reduction(max : worst) reduction(|| : failed)
+  std::size_t failed = n;  // the first particle whose h did not converge (reported after the threads)
+#pragma omp parallel reduction(max : worst) reduction(min : failed)
   {
     std::vector<std::size_t> nb;
     std::vector<double> dist, mass;  // the candidates' distances and masses, computed once per gather
@@ -112,7 +112,7 @@ int Hydro::density(Particles& p) {
           if (h > reach) break;  // gather again with the larger h
         }
       }
-      if (!converged) failed = true;
+      if (!converged) failed = std::min(failed, i);
       worst = std::max(worst, iterations);
       // The converged h is the last iteration's, so s and ds are its sigma and dsigma/dh. Then div v
       // and curl v (sigma_i div v_i = -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the
@@ -137,7 +137,9 @@ int Hydro::density(Particles& p) {
       p.sound[i] = std::sqrt(gamma * p.pressure[i] / s);
     }
   }
-  if (failed) throw SolveError("SPH density: the smoothing length did not converge for some particle");
+  if (failed < n)
+    throw SolveError(fmt::format("SPH density: the smoothing length of particle {} at ({:.4g}, {:.4g}) did not converge",
+                                 p.id[failed], p.x[failed], p.y[failed]));
   // Later queries (forces) must see the converged h.
   cells_.build(p.x, p.y, p.h, median_h(p.h));
   return worst;

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
+#include "diskgrav/error.hpp"
 #include "diskgrav/sph/hydro.hpp"
 #include "diskgrav/sph/kernel.hpp"
 #include "diskgrav/sph/neighbours.hpp"
@@ -64,6 +66,28 @@ TEST(Density, UniformLatticeHasUnitSigmaAndUnitOmega) {
   // The defining relation h = eta sqrt(m / sigma) holds at every particle, edges included.
   for (std::size_t k = 0; k < p.size(); ++k)
     ASSERT_NEAR(p.h[k], hp.eta * std::sqrt(p.m[k] / p.sigma[k]), 1e-8 * p.h[k]);
+}
+
+// A particle alone has only its own kernel: sigma = m W(0, h) and the target m eta^2 / h^2 fall alike
+// with h, so no h solves it until h reaches other particles; 40 gathers of at most a factor 1.3 stop
+// near h = 0.03 1.3^40 = 1100, short of the 5 x 5 patch 5000 away. The error names that particle.
+TEST(Density, AnUnsolvableParticleIsNamed) {
+  Particles p;
+  p.resize(26);
+  for (std::size_t k = 0; k < 26; ++k) {
+    p.x[k] = k < 25 ? 0.01 * static_cast<double>(k % 5) : 5000.0;
+    p.y[k] = k < 25 ? 0.01 * static_cast<double>(k / 5) : 700.0;
+    p.m[k] = 1e-4;
+    p.h[k] = 0.03;
+    p.id[k] = static_cast<std::int64_t>(100 + k);
+  }
+  Hydro hydro{HydroParams{}};
+  try {
+    hydro.density(p);
+    FAIL() << "no error";
+  } catch (const diskgrav::SolveError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 125 at (5000, 700)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CellList, QueryEqualsBruteForce) {
