@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "diskgrav/cloud_in_cell.hpp"
 #include "diskgrav/error.hpp"
 
 namespace diskgrav {
@@ -45,8 +46,7 @@ std::optional<CylindricalStencil> cylindrical_cic_stencil(const CylindricalGrid&
 
 void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView& p, int threads,
                                    std::vector<CylindricalStencil>& out) {
-  if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
-    throw InputError("particle arrays x, y, m differ in length");
+  check_particle_arrays(p);
   const std::size_t n = p.m.size();
   out.resize(n);
   std::size_t bad = n;  // no throwing inside the threads: the first bad particle is reported after
