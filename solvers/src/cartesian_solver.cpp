@@ -225,24 +225,10 @@ void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
 
 template <class Real>
 void BasicCartesianSolver<Real>::deposit(const ParticleView& p) {
-  check_particle_arrays(p);
-  const std::size_t nx = grid_.nx, ny = grid_.ny;
-  Real* w = work_.data();
-  particle_stencils(grid_, p, threads_, stencils_);
-  rows_.build(stencils_.size(), ny, [&](std::size_t n) { return stencils_[n].j; });
-  const double inv_area = 1 / grid_.cell_area();
-  // Row by row on threads, each cell's charges added in particle order (line_buckets.hpp).
+  deposit_.prepare(grid_, p, threads_);
+  // Row by row on threads, each cell's charges added in particle order (cloud_in_cell.hpp).
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t j = 0; j < ny; ++j) {
-    Real* row = w + padded(j, 0);
-    std::fill_n(row, nx, Real(0));
-    rows_.for_each_reaching(j, [&](std::size_t n, bool from_below) {
-      const CicStencil& s = stencils_[n];
-      const double q = p.m[n] * inv_area;
-      row[s.i] += q * (from_below ? s.w01() : s.w00());
-      row[s.i + 1] += q * (from_below ? s.w11() : s.w10());
-    });
-  }
+  for (int j = 0; j < grid_.ny; ++j) deposit_.row(grid_, p, j, work_.data() + padded(j, 0));
   finish_load();
 }
 

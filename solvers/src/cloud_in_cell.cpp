@@ -28,9 +28,13 @@ void check_particle_arrays(const ParticleView& p) {
     throw InputError("particle arrays x, y, m differ in length");
 }
 
-CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::size_t n) {
+void check_particle_mass(const ParticleView& p, std::size_t n) {
   if (!std::isfinite(p.m[n]) || p.m[n] < 0)
     throw InputError("particle " + std::to_string(n) + " has mass " + std::to_string(p.m[n]));
+}
+
+CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::size_t n) {
+  check_particle_mass(p, n);
   const auto s = cic_stencil(g, p.x[n], p.y[n]);
   if (!s)
     throw SolveError("particle " + std::to_string(n) + " at (" + std::to_string(p.x[n]) + ", " +
@@ -39,6 +43,7 @@ CicStencil particle_stencil(const CartesianGrid& g, const ParticleView& p, std::
 }
 
 void particle_stencils(const CartesianGrid& g, const ParticleView& p, int threads, std::vector<CicStencil>& out) {
+  check_particle_arrays(p);
   const std::size_t n = p.m.size();
   out.resize(n);
   std::size_t bad = n;  // no throwing inside the threads: the first bad particle is found again after

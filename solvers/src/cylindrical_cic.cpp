@@ -59,8 +59,7 @@ void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView&
       bad = std::min(bad, k);
   }
   if (bad == n) return;
-  if (!std::isfinite(p.m[bad]) || p.m[bad] < 0)
-    throw InputError("particle " + std::to_string(bad) + " has mass " + std::to_string(p.m[bad]));
+  check_particle_mass(p, bad);
   throw SolveError("particle " + std::to_string(bad) + " at (" + std::to_string(p.x[bad]) + ", " +
                    std::to_string(p.y[bad]) + ") deposits mass outside the grid (r > r_{nr-1})");
 }

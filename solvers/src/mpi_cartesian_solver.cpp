@@ -242,24 +242,12 @@ void MpiCartesianSolver::load_grid(std::span<const double> sigma) {
   finish_load();
 }
 
-// Every rank sees every particle and adds the weights that fall in its own rows, in the particles'
-// order, so each cell's sum is the serial one bit for bit.
+// Every rank sees every particle and sums the charges that fall in its own rows, row by row on threads
+// in the particles' order (cloud_in_cell.hpp), so each cell's sum is the serial one bit for bit.
 void MpiCartesianSolver::deposit(const ParticleView& p) {
-  check_particle_arrays(p);
-  double* w = work_.data();
-  for (int r = 0; r < rows_; ++r) std::fill_n(w + row_offset(r), grid_.nx, 0.0);
-  const double inv_area = 1 / grid_.cell_area();
-  for (std::size_t n = 0; n < p.m.size(); ++n) {
-    const CicStencil s = particle_stencil(grid_, p, n);  // the same checks on every rank
-    const double q = p.m[n] * inv_area;
-    for (int dj = 0; dj < 2; ++dj) {
-      const int r = s.j + dj - row0_;
-      if (r < 0 || r >= rows_) continue;
-      double* c = w + row_offset(r) + s.i;
-      c[0] += q * (dj ? s.w01() : s.w00());
-      c[1] += q * (dj ? s.w11() : s.w10());
-    }
-  }
+  deposit_.prepare(grid_, p, threads_);  // the same checks, and the same error, on every rank
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (int r = 0; r < rows_; ++r) deposit_.row(grid_, p, row0_ + r, work_.data() + row_offset(r));
   finish_load();
 }
 
@@ -449,26 +437,33 @@ void MpiCartesianSolver::interpolate(std::span<const Vec2> points, std::span<dou
   if (phi.size() != points.size() || g.size() != points.size())
     throw std::invalid_argument("interpolate: output spans differ in length from the points");
   const int nx = grid_.nx;
-  std::vector<double> sums(3 * points.size(), 0.0);
-  for (std::size_t n = 0; n < points.size(); ++n) {
+  const std::size_t n_points = points.size();
+  sums_.assign(3 * n_points, 0.0);
+  std::size_t bad = n_points;  // no throwing inside the threads: the first outside point, after the loop
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : bad)
+  for (std::size_t n = 0; n < n_points; ++n) {
     const auto s = cic_stencil(grid_, points[n].x, points[n].y);
-    if (!s)
-      throw InputError("point (" + std::to_string(points[n].x) + ", " + std::to_string(points[n].y) +
-                       ") lies outside the interpolation region spanned by the outermost cell centres");
+    if (!s) {
+      bad = std::min(bad, n);
+      continue;
+    }
     for (int dj = 0; dj < 2; ++dj) {
       const int r = s->j + dj - row0_;
       if (r < 0 || r >= rows_) continue;
       const std::size_t c = static_cast<std::size_t>(r) * nx + s->i;
       const double w0 = dj ? s->w01() : s->w00(), w1 = dj ? s->w11() : s->w10();
-      sums[3 * n] += w0 * phi_[c] + w1 * phi_[c + 1];
-      sums[3 * n + 1] += w0 * gx_[c] + w1 * gx_[c + 1];
-      sums[3 * n + 2] += w0 * gy_[c] + w1 * gy_[c + 1];
+      sums_[3 * n] += w0 * phi_[c] + w1 * phi_[c + 1];
+      sums_[3 * n + 1] += w0 * gx_[c] + w1 * gx_[c + 1];
+      sums_[3 * n + 2] += w0 * gy_[c] + w1 * gy_[c + 1];
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_);
-  for (std::size_t n = 0; n < points.size(); ++n) {
-    phi[n] = sums[3 * n];
-    g[n] = {sums[3 * n + 1], sums[3 * n + 2]};
+  if (bad < n_points)  // the same points on every rank: every rank throws, before the collective
+    throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
+                     ") lies outside the interpolation region spanned by the outermost cell centres");
+  MPI_Allreduce(MPI_IN_PLACE, sums_.data(), static_cast<int>(sums_.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  for (std::size_t n = 0; n < n_points; ++n) {
+    phi[n] = sums_[3 * n];
+    g[n] = {sums_[3 * n + 1], sums_[3 * n + 2]};
   }
 }
 

@@ -10,6 +10,7 @@
 #include "diskgrav/direct_sum.hpp"
 #include "diskgrav/error.hpp"
 #include "lone_particle.hpp"
+#include "serial_cic_deposit.hpp"
 
 namespace diskgrav {
 namespace {
@@ -193,17 +194,7 @@ TEST(CartesianSolver, ThreadedDepositIsTheSerialDepositBitForBit) {
     y[n] = uy(rng);
     m[n] = um(rng);
   }
-  std::vector<double> serial(grid37x23.cells(), 0.0);
-  const double inv_area = 1 / grid37x23.cell_area();
-  for (std::size_t n = 0; n < m.size(); ++n) {
-    const CicStencil s = *cic_stencil(grid37x23, x[n], y[n]);
-    const double q = m[n] * inv_area;
-    double* c = serial.data() + static_cast<std::size_t>(s.j) * grid37x23.nx + s.i;
-    c[0] += q * s.w00();
-    c[1] += q * s.w10();
-    c[grid37x23.nx] += q * s.w01();
-    c[grid37x23.nx + 1] += q * s.w11();
-  }
+  const std::vector<double> serial = testing::serial_cic_deposit(grid37x23, x, y, m);
   for (int threads : {1, 2}) {
     auto o = options_for(KernelKind::paper);
     o.threads = threads;

@@ -4,6 +4,7 @@
 // rank only (every rank gets the same error, none hangs), and wisdom kept per rank count.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <tuple>
@@ -14,6 +15,7 @@
 #include "diskgrav/mpi_cartesian_solver.hpp"
 #include "diskgrav/mpi_session.hpp"
 #include "mpi_test_util.hpp"
+#include "serial_cic_deposit.hpp"
 
 namespace diskgrav {
 namespace {
@@ -140,6 +142,37 @@ TEST(MpiCartesian, ParticlesEqualSerial) {
     }
     EXPECT_LE(dphi / scale, tolerance);
     EXPECT_LE(dg / gscale, tolerance);
+  }
+}
+
+// The deposit runs row by row on threads over this rank's rows (cloud_in_cell.hpp) but must add every
+// cell's charges in particle order: Phi after it equals Phi after load_grid of the serial loop's
+// deposit, every cell exactly, on 1 and 2 threads per rank and with both transforms.
+TEST(MpiCartesian, ThreadedDepositIsTheSerialDepositBitForBit) {
+  const CartesianGrid grid{29, 23, -1, -1, 2.0 / 29, 2.0 / 23};
+  const std::size_t n = 3000;
+  const std::vector<double> u = uniform_values(3 * n, 17);
+  std::vector<double> x(n), y(n), m(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    x[p] = grid.xc(0) + (grid.xc(grid.nx - 1) - grid.xc(0)) * u[3 * p];
+    y[p] = grid.yc(0) + (grid.yc(grid.ny - 1) - grid.yc(0)) * u[3 * p + 1];
+    m[p] = 0.1 + u[3 * p + 2];
+  }
+  const std::vector<double> serial = testing::serial_cic_deposit(grid, x, y, m);
+  for (MpiTransform transform : {MpiTransform::fftw_mpi, MpiTransform::half}) {
+    for (int threads : {1, 2}) {
+      auto o = options_for(KernelKind::paper, AccelMethod::finite_difference);
+      o.threads = threads;
+      MpiCartesianSolver solver(grid, o, MPI_COMM_WORLD, transform);
+      solver.load_grid(own_rows(serial, solver));
+      solver.solve();
+      const std::vector<double> want(solver.phi().begin(), solver.phi().end());
+      solver.deposit({x, y, m});
+      solver.solve();
+      std::size_t differ = 0;
+      for (std::size_t c = 0; c < want.size(); ++c) differ += solver.phi()[c] != want[c];
+      EXPECT_EQ(differ, 0u) << threads << " threads, " << mpi_transform_name(transform);
+    }
   }
 }
 

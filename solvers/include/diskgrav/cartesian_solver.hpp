@@ -14,7 +14,6 @@
 #include "diskgrav/cloud_in_cell.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/green_kernel.hpp"
-#include "diskgrav/line_buckets.hpp"
 #include "diskgrav/gravity_solver.hpp"
 
 namespace diskgrav {
@@ -105,8 +104,7 @@ class BasicCartesianSolver final : public GravitySolver {
   CartesianGrid grid_;
   CartesianOptions options_;
   int threads_ = 1;
-  std::vector<CicStencil> stencils_;  // the deposit's, by particle
-  LineBuckets rows_;                   // and the particles by row
+  CicRowDeposit deposit_;    // the particles' stencils and rows, kept between deposits
   std::size_t stride_ = 0;   // doubles per padded row: 2 (nx + 1)
   std::size_t padded_rows_ = 0;  // 2 ny
   using Buffer = BasicFftwBuffer<Real>;

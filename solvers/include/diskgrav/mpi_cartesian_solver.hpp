@@ -120,6 +120,8 @@ class MpiCartesianSolver final : public GravitySolver {
   FftwPlan r2c_, c2r_;                          // fftw-mpi: the distributed pair; half: local rows
   FftwPlan transpose_out_, transpose_in_;       // half: rows -> columns, columns -> rows
   FftwPlan columns_forward_, columns_backward_; // half: local c2c of the nkx_ columns, length 2ny
+  CicRowDeposit deposit_;               // the particles' stencils and rows, kept between deposits
+  mutable std::vector<double> sums_;    // interpolate's Phi, gx, gy shares per point (kept)
   std::vector<double> phi_, gx_, gy_;
   std::vector<double> halo_;            // Phi with the halo rows, for the differences
   std::vector<MPI_Request> requests_;   // the halo exchange's (kept, so a solve allocates nothing)
