@@ -1,12 +1,14 @@
-// Test helper shared by the Cartesian solver tests: the cloud-in-cell deposit as the plain serial loop
+// Test helpers shared by the Cartesian solver tests: the cloud-in-cell deposit as the plain serial loop
 // over particles (each particle's four charges added in turn), the reference that the threaded
-// deposits must equal bit for bit. Layout a[j*nx + i]; every particle must lie inside the grid.
+// deposits must equal bit for bit, and the comparison of a deposit with it. Layout a[j*nx + i]; every
+// particle must lie inside the grid.
 #pragma once
 #include <cstddef>
 #include <span>
 #include <vector>
 
 #include "diskgrav/cloud_in_cell.hpp"
+#include "diskgrav/gravity_solver.hpp"
 
 namespace diskgrav::testing {
 
@@ -24,6 +26,20 @@ inline std::vector<double> serial_cic_deposit(const CartesianGrid& g, std::span<
     c[g.nx + 1] += q * s.w11();
   }
   return sigma;
+}
+
+// The cells whose Phi after solver.deposit(p) differs from Phi after solver.load_grid(loaded) (the
+// solver's share of the reference deposit): zero when the deposit equals the reference bit for bit.
+inline std::size_t cells_where_deposit_differs(GravitySolver& solver, std::span<const double> loaded,
+                                               const ParticleView& p) {
+  solver.load_grid(loaded);
+  solver.solve();
+  const std::vector<double> want(solver.phi().begin(), solver.phi().end());
+  solver.deposit(p);
+  solver.solve();
+  std::size_t differ = 0;
+  for (std::size_t c = 0; c < want.size(); ++c) differ += solver.phi()[c] != want[c];
+  return differ;
 }
 
 }  // namespace diskgrav::testing

@@ -199,14 +199,7 @@ TEST(CartesianSolver, ThreadedDepositIsTheSerialDepositBitForBit) {
     auto o = options_for(KernelKind::paper);
     o.threads = threads;
     CartesianSolver solver(grid37x23, o);
-    solver.load_grid(serial);
-    solver.solve();
-    const std::vector<double> want(solver.phi().begin(), solver.phi().end());
-    solver.deposit({x, y, m});
-    solver.solve();
-    std::size_t differ = 0;
-    for (std::size_t c = 0; c < want.size(); ++c) differ += solver.phi()[c] != want[c];
-    EXPECT_EQ(differ, 0u) << threads << " threads";
+    EXPECT_EQ(testing::cells_where_deposit_differs(solver, serial, {x, y, m}), 0u) << threads << " threads";
   }
 }
 

@@ -164,14 +164,8 @@ TEST(MpiCartesian, ThreadedDepositIsTheSerialDepositBitForBit) {
       auto o = options_for(KernelKind::paper, AccelMethod::finite_difference);
       o.threads = threads;
       MpiCartesianSolver solver(grid, o, MPI_COMM_WORLD, transform);
-      solver.load_grid(own_rows(serial, solver));
-      solver.solve();
-      const std::vector<double> want(solver.phi().begin(), solver.phi().end());
-      solver.deposit({x, y, m});
-      solver.solve();
-      std::size_t differ = 0;
-      for (std::size_t c = 0; c < want.size(); ++c) differ += solver.phi()[c] != want[c];
-      EXPECT_EQ(differ, 0u) << threads << " threads, " << mpi_transform_name(transform);
+      EXPECT_EQ(testing::cells_where_deposit_differs(solver, own_rows(serial, solver), {x, y, m}), 0u)
+          << threads << " threads, " << mpi_transform_name(transform);
     }
   }
 }
