@@ -51,27 +51,94 @@ void CellList::build(std::span<const double> x, std::span<const double> y, std::
     ys_[k] = y[order_[k]];
     hs_[k] = h[order_[k]];
   }
-  list_wide_cells();
+  set_wide_cells_apart();
 }
 
-void CellList::list_wide_cells() {
-  // Listing the k widest cells costs k tests per query; the box then reaches the (k+1)-th largest h,
-  // about (2 h / cell + 2)^2 cells. Candidates: the 1024 widest non-empty cells.
-  constexpr std::size_t max_listed = 1024;
-  wide_.clear();
-  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
-    if (start_[c] < start_[c + 1]) wide_.push_back(c);
-  const std::size_t k_max = std::min(max_listed, wide_.size());
-  const auto wider = [&](std::size_t a, std::size_t b) { return hmax_[a] > hmax_[b] || (hmax_[a] == hmax_[b] && a < b); };
-  std::partial_sort(wide_.begin(), wide_.begin() + std::min(k_max + 1, wide_.size()), wide_.end(), wider);
-  const auto h_after = [&](std::size_t k) { return k < wide_.size() ? hmax_[wide_[k]] : 0.0; };
+void CellList::set_wide_cells_apart() {
+  // Setting apart every cell whose largest h exceeds a threshold H_t leaves a box reaching the largest
+  // h below it, about (2 h / cell + 2)^2 cells per query; each cell set apart, of largest h H, is
+  // reached by the queries within H of it, about pi (H / cell + 1)^2 of the non-empty cells'
+  // particles, and costs each of those some block tests on the way down the pyramid. The thresholds
+  // tried are bin edges of log2(H / cell), 16 bins per octave from H = cell: one pass over the
+  // cells, no sort.
+  constexpr int per_octave = 16, bins = 12 * per_octave;
+  constexpr double tests_per_reach = 32;  // measured on the figure scenes and the hot disk at t = 24
+  bin_max_.assign(bins, 0.0);
+  bin_reach_.assign(bins, 0.0);
+  double below = 0, nonempty = 0;  // below: the largest h of the cells never set apart (H <= cell)
+  const auto bin_of = [&](double h) {
+    return std::min(bins - 1, static_cast<int>(std::floor(std::log2(h / cell_) * per_octave)));
+  };
+  for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
+    if (start_[c] == start_[c + 1]) continue;
+    ++nonempty;
+    const double h = hmax_[c];
+    if (h <= cell_) {
+      below = std::max(below, h);
+      continue;
+    }
+    const int b = bin_of(h);
+    bin_max_[b] = std::max(bin_max_[b], h);
+    bin_reach_[b] += (h / cell_ + 1) * (h / cell_ + 1);
+  }
   const auto box_cells = [&](double h) { return (2 * h / cell_ + 2) * (2 * h / cell_ + 2); };
-  std::size_t best = 0;
-  for (std::size_t k = 1; k <= k_max; ++k)
-    if (box_cells(h_after(k)) + k < box_cells(h_after(best)) + best) best = k;
-  h_box_ = h_after(best);
-  wide_.resize(best);
-  std::sort(wide_.begin(), wide_.end());
+  // Threshold bin t: bins t and above are set apart; t = bins sets nothing apart.
+  std::vector<double>& box_reach = bin_box_;  // the largest h of bins below t
+  box_reach.assign(bins + 1, below);
+  for (int t = 1; t <= bins; ++t) box_reach[t] = std::max(box_reach[t - 1], bin_max_[t - 1]);
+  int best = bins;
+  double reached = 0, best_cost = box_cells(box_reach[bins]);
+  for (int t = bins - 1; t >= 0; --t) {
+    reached += tests_per_reach * 3.141592653589793 * bin_reach_[t] / std::max(nonempty, 1.0);
+    const double cost = box_cells(box_reach[t]) + reached;
+    if (cost < best_cost) {
+      best = t;
+      best_cost = cost;
+    }
+  }
+  h_box_ = box_reach[best];
+  any_wide_ = best < bins && h_box_ < box_reach[bins];
+  if (!any_wide_) return;
+  // The pyramid of the cells set apart.
+  level_nx_.assign(1, nx_);
+  level_ny_.assign(1, ny_);
+  while (level_nx_.back() > 1 || level_ny_.back() > 1) {
+    level_nx_.push_back((level_nx_.back() + 1) / 2);
+    level_ny_.push_back((level_ny_.back() + 1) / 2);
+  }
+  wide_hmax_.resize(level_nx_.size());
+  wide_hmax_[0].assign(static_cast<std::size_t>(nx_) * ny_, 0.0);
+  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+    if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_hmax_[0][c] = hmax_[c];
+  for (std::size_t l = 1; l < level_nx_.size(); ++l) {
+    const int bx = level_nx_[l - 1], by = level_ny_[l - 1];
+    wide_hmax_[l].assign(static_cast<std::size_t>(level_nx_[l]) * level_ny_[l], 0.0);
+    for (int j = 0; j < by; ++j)
+      for (int i = 0; i < bx; ++i) {
+        double& up = wide_hmax_[l][static_cast<std::size_t>(j / 2) * level_nx_[l] + i / 2];
+        up = std::max(up, wide_hmax_[l - 1][static_cast<std::size_t>(j) * bx + i]);
+      }
+  }
+}
+
+void CellList::collect_wide(int level, int i, int j, double xi, double yi, double radius,
+                            std::vector<std::size_t>& out) const {
+  const double h = wide_hmax_[level][static_cast<std::size_t>(j) * level_nx_[level] + i];
+  if (h == 0) return;  // no cell set apart in this block
+  // The block covers cells [i 2^level, (i + 1) 2^level) x [j 2^level, (j + 1) 2^level), clipped.
+  const double side = cell_ * static_cast<double>(1 << level);
+  const double xlo = x0_ + i * side, xhi = std::min(xlo + side, x0_ + nx_ * cell_);
+  const double ylo = y0_ + j * side, yhi = std::min(ylo + side, y0_ + ny_ * cell_);
+  const double dx = std::max({0.0, xlo - xi, xi - xhi}), dy = std::max({0.0, ylo - yi, yi - yhi});
+  const double reach = std::max(radius, h);
+  if (dx * dx + dy * dy >= reach * reach) return;
+  if (level == 0) {
+    out.push_back(static_cast<std::size_t>(j) * nx_ + i);
+    return;
+  }
+  for (int cj = 2 * j; cj <= std::min(2 * j + 1, level_ny_[level - 1] - 1); ++cj)
+    for (int ci = 2 * i; ci <= std::min(2 * i + 1, level_nx_[level - 1] - 1); ++ci)
+      collect_wide(level - 1, ci, cj, xi, yi, radius, out);
 }
 
 void CellList::query(double xi, double yi, double radius, bool symmetric, std::vector<std::size_t>& out) const {
@@ -88,16 +155,26 @@ void CellList::query(double xi, double yi, double radius, bool symmetric, std::v
     }
   };
   const auto gap = [&](double lo, double p) { return std::max({0.0, lo - p, p - lo - cell_}); };
-  // Listed cells are merged in by index: those before c are visited, c itself is left to the box.
+  // The cells set apart that reach the point, merged in by index: those before c are visited, c
+  // itself is left to the box. Per thread, kept: a query allocates nothing once warm.
+  const std::size_t* listed_cells = nullptr;
+  std::size_t listed = 0;
+  if (symmetric && any_wide_) {
+    thread_local std::vector<std::size_t> found;
+    found.clear();
+    collect_wide(static_cast<int>(level_nx_.size()) - 1, 0, 0, xi, yi, radius, found);
+    std::sort(found.begin(), found.end());
+    listed_cells = found.data();
+    listed = found.size();
+  }
   std::size_t w = 0;
-  const std::size_t listed = symmetric ? wide_.size() : 0;
   const auto visit_listed_before = [&](std::size_t c) {
-    for (; w < listed && wide_[w] < c; ++w) {
-      const double dx = gap(x0_ + static_cast<double>(wide_[w] % nx_) * cell_, xi);
-      const double dy = gap(y0_ + static_cast<double>(wide_[w] / nx_) * cell_, yi);
-      visit(wide_[w], dx * dx + dy * dy);
+    for (; w < listed && listed_cells[w] < c; ++w) {
+      const double dx = gap(x0_ + static_cast<double>(listed_cells[w] % nx_) * cell_, xi);
+      const double dy = gap(y0_ + static_cast<double>(listed_cells[w] / nx_) * cell_, yi);
+      visit(listed_cells[w], dx * dx + dy * dy);
     }
-    if (w < listed && wide_[w] == c) ++w;
+    if (w < listed && listed_cells[w] == c) ++w;
   };
   // The box: radius, or for symmetric queries the largest h of the cells not listed apart.
   const double reach = symmetric ? std::max(radius, h_box_) : radius;

@@ -25,12 +25,17 @@ class CellList {
 
  private:
   // Symmetric queries must visit every cell whose largest h reaches the point. A box as wide as the
-  // largest h anywhere costs (2 h_max / cell)^2 cells per query, and a few particles thrown out to a
-  // sparse rim (h twenty times the median) make that hundreds of times the usual box. So the widest
-  // cells are listed apart and tested one by one, and the box reaches only h_box_; build() picks the
-  // split that minimises box cells + listed cells. Both are visited in cell-index order, which keeps
-  // every query's neighbour order that of a box over all cells.
-  void list_wide_cells();
+  // largest h anywhere costs (2 h_max / cell)^2 cells per query, and particles thrown out to a sparse
+  // rim (h tens of times the median) make that hundreds of times the usual box. So the widest cells
+  // are set apart, and the box reaches only h_box_. The wide cells sit in a pyramid of 2 x 2 blocks
+  // holding each block's largest h: a query descends only into blocks that reach it, so its cost
+  // grows with the wide cells that do reach it, not with all of them. build() picks the split that
+  // minimises the expected cells a query tests. The wide cells found are merged with the box's in
+  // cell-index order, which keeps every query's neighbour order that of a box over all cells.
+  void set_wide_cells_apart();
+  // Appends to out the wide cells of pyramid level `level`, block (i, j), and below, that reach the
+  // point (distance < max(radius, their largest h)).
+  void collect_wide(int level, int i, int j, double xi, double yi, double radius, std::vector<std::size_t>& out) const;
 
   double cell_ = 1, x0_ = 0, y0_ = 0;
   int nx_ = 0, ny_ = 0;
@@ -40,8 +45,13 @@ class CellList {
   std::vector<double> xs_, ys_, hs_;
   std::vector<std::size_t> cell_of_, fill_;  // build()'s work arrays, kept so a rebuild allocates nothing
   std::vector<double> hmax_;                // the largest h in each cell
-  std::vector<std::size_t> wide_;           // cells listed apart, by index
-  double h_box_ = 0;                        // the largest h of any cell not listed
+  std::vector<double> bin_max_, bin_reach_, bin_box_;  // build()'s work arrays for choosing the split
+  // Level 0: each cell's largest h if the cell is set apart, else 0; level l + 1: the largest of level
+  // l's 2 x 2 blocks; the last level is a single block. level_nx_[l] x level_ny_[l] blocks each.
+  std::vector<std::vector<double>> wide_hmax_;
+  std::vector<int> level_nx_, level_ny_;
+  double h_box_ = 0;                        // the largest h of any cell not set apart
+  bool any_wide_ = false;                   // some cell is set apart
 };
 
 }  // namespace diskgrav::sph
