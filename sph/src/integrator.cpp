@@ -39,6 +39,7 @@ void Leapfrog::step(Particles& p, double dt, const std::function<void()>& after_
     p.entropy[i] += half * p.dentropy[i];
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
+    p.h[i] *= std::exp(half * p.divv[i]);  // predicted h: sigma ~ h^-2 and d sigma / dt = -sigma div v
   }
   after_drift();
   // Keep the half-step values; predict to the full step for the force pass.
