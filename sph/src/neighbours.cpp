@@ -58,13 +58,15 @@ void CellList::set_wide_cells_apart() {
   // Setting apart every cell whose largest h exceeds a threshold H_t leaves a box reaching the largest
   // h below it, about (2 h / cell + 2)^2 cells per query; each cell set apart, of largest h H, is
   // reached by the queries within H of it, about pi (H / cell + 1)^2 of the non-empty cells'
-  // particles, and costs each of those some block tests on the way down the pyramid. The thresholds
-  // tried are bin edges of log2(H / cell), 16 bins per octave from H = cell: one pass over the
-  // cells, no sort.
+  // particles, and costs each of those some block tests on the way down the pyramid. A few cells set
+  // apart are cheaper as a plain list, one test each per query: whichever costs less is used. The
+  // thresholds tried are bin edges of log2(H / cell), 16 bins per octave from H = cell: one pass over
+  // the cells, no sort.
   constexpr int per_octave = 16, bins = 12 * per_octave;
   constexpr double tests_per_reach = 32;  // measured on the figure scenes and the hot disk at t = 24
   bin_max_.assign(bins, 0.0);
   bin_reach_.assign(bins, 0.0);
+  bin_count_.assign(bins, 0);
   double below = 0, nonempty = 0;  // below: the largest h of the cells never set apart (H <= cell)
   const auto bin_of = [&](double h) {
     return std::min(bins - 1, static_cast<int>(std::floor(std::log2(h / cell_) * per_octave)));
@@ -80,6 +82,7 @@ void CellList::set_wide_cells_apart() {
     const int b = bin_of(h);
     bin_max_[b] = std::max(bin_max_[b], h);
     bin_reach_[b] += (h / cell_ + 1) * (h / cell_ + 1);
+    ++bin_count_[b];
   }
   const auto box_cells = [&](double h) { return (2 * h / cell_ + 2) * (2 * h / cell_ + 2); };
   // Threshold bin t: bins t and above are set apart; t = bins sets nothing apart.
@@ -87,18 +90,28 @@ void CellList::set_wide_cells_apart() {
   box_reach.assign(bins + 1, below);
   for (int t = 1; t <= bins; ++t) box_reach[t] = std::max(box_reach[t - 1], bin_max_[t - 1]);
   int best = bins;
-  double reached = 0, best_cost = box_cells(box_reach[bins]);
+  bool pyramid = false;
+  double reached = 0, listed = 0, best_cost = box_cells(box_reach[bins]);
   for (int t = bins - 1; t >= 0; --t) {
     reached += tests_per_reach * 3.141592653589793 * bin_reach_[t] / std::max(nonempty, 1.0);
-    const double cost = box_cells(box_reach[t]) + reached;
+    listed += static_cast<double>(bin_count_[t]);
+    const double cost = box_cells(box_reach[t]) + std::min(reached, listed);
     if (cost < best_cost) {
       best = t;
       best_cost = cost;
+      pyramid = reached < listed;
     }
   }
   h_box_ = box_reach[best];
   any_wide_ = best < bins && h_box_ < box_reach[bins];
+  pyramid_ = any_wide_ && pyramid;
+  wide_list_.clear();
   if (!any_wide_) return;
+  if (!pyramid_) {
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+      if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_list_.push_back(c);
+    return;
+  }
   // The pyramid of the cells set apart.
   level_nx_.assign(1, nx_);
   level_ny_.assign(1, ny_);
@@ -157,9 +170,9 @@ void CellList::query(double xi, double yi, double radius, bool symmetric, std::v
   const auto gap = [&](double lo, double p) { return std::max({0.0, lo - p, p - lo - cell_}); };
   // The cells set apart that reach the point, merged in by index: those before c are visited, c
   // itself is left to the box. Per thread, kept: a query allocates nothing once warm.
-  const std::size_t* listed_cells = nullptr;
-  std::size_t listed = 0;
-  if (symmetric && any_wide_) {
+  const std::size_t* listed_cells = wide_list_.data();
+  std::size_t listed = symmetric ? wide_list_.size() : 0;
+  if (symmetric && pyramid_) {
     thread_local std::vector<std::size_t> found;
     found.clear();
     collect_wide(static_cast<int>(level_nx_.size()) - 1, 0, 0, xi, yi, radius, found);

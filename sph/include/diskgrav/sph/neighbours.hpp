@@ -29,7 +29,8 @@ class CellList {
   // rim (h tens of times the median) make that hundreds of times the usual box. So the widest cells
   // are set apart, and the box reaches only h_box_. The wide cells sit in a pyramid of 2 x 2 blocks
   // holding each block's largest h: a query descends only into blocks that reach it, so its cost
-  // grows with the wide cells that do reach it, not with all of them. build() picks the split that
+  // grows with the wide cells that do reach it, not with all of them; a handful of wide cells are
+  // tested one by one from a list instead, which is cheaper. build() picks the split that
   // minimises the expected cells a query tests. The wide cells found are merged with the box's in
   // cell-index order, which keeps every query's neighbour order that of a box over all cells.
   void set_wide_cells_apart();
@@ -46,12 +47,15 @@ class CellList {
   std::vector<std::size_t> cell_of_, fill_;  // build()'s work arrays, kept so a rebuild allocates nothing
   std::vector<double> hmax_;                // the largest h in each cell
   std::vector<double> bin_max_, bin_reach_, bin_box_;  // build()'s work arrays for choosing the split
+  std::vector<std::size_t> bin_count_;
+  std::vector<std::size_t> wide_list_;     // the cells set apart, by index, when few enough for a list
   // Level 0: each cell's largest h if the cell is set apart, else 0; level l + 1: the largest of level
   // l's 2 x 2 blocks; the last level is a single block. level_nx_[l] x level_ny_[l] blocks each.
   std::vector<std::vector<double>> wide_hmax_;
   std::vector<int> level_nx_, level_ny_;
   double h_box_ = 0;                        // the largest h of any cell not set apart
   bool any_wide_ = false;                   // some cell is set apart
+  bool pyramid_ = false;                    // and they are found through the pyramid, not wide_list_
 };
 
 }  // namespace diskgrav::sph
