@@ -118,38 +118,21 @@ TEST(CellList, QueryEqualsBruteForce) {
   }
 }
 
-// A disk with a few particles thrown far out with wide h (the hot disk's escaped rim): symmetric
-// queries must still find every j with |r_ij| < h_j, in the order of the cells' indices (then of the
-// particles' indices within a cell), which the bit-reproducible sums rely on, while the box they
-// search cell by cell reaches no further than the disk's own h.
-TEST(CellList, WideCellsListedApartKeepTheNeighboursAndTheirOrder) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1), hu(0.02, 0.04);
-  std::vector<double> x, y, h;
-  while (x.size() < 4000) {
-    const double a = u(rng), b = u(rng);
-    if (a * a + b * b > 1) continue;
-    x.push_back(a);
-    y.push_back(b);
-    h.push_back(hu(rng));
-  }
-  for (int k = 0; k < 6; ++k) {  // escaped: at r = 1.5-3, h up to 2.5, reaching well into the disk
-    const double phi = 1.1 * k, r = 1.5 + 0.3 * k;
-    x.push_back(r * std::cos(phi));
-    y.push_back(r * std::sin(phi));
-    h.push_back(1.0 + 0.3 * k);
-  }
+// Every symmetric query of particles i (every stride-th, and all from `all_from` on) returns the
+// brute-force set of j with |r_ij| < max(h_i, h_j), in the order of the cells' indices (then of the
+// particles' indices within a cell), which the bit-reproducible sums rely on.
+namespace {
+
+void expect_symmetric_queries_exact(const CellList& cells, const std::vector<double>& x, const std::vector<double>& y,
+                                    const std::vector<double>& h, std::size_t stride, std::size_t all_from) {
   const std::size_t n = x.size();
-  CellList cells;
-  cells.build(x, y, h, 0.03);
-  ASSERT_LT(cells.symmetric_reach(), 0.05);
   const double x0 = *std::min_element(x.begin(), x.end()), y0 = *std::min_element(y.begin(), y.end());
   const int nx = static_cast<int>((*std::max_element(x.begin(), x.end()) - x0) / cells.cell()) + 1;
   const auto cell_of = [&](std::size_t j) {
     return static_cast<long>((y[j] - y0) / cells.cell()) * nx + static_cast<long>((x[j] - x0) / cells.cell());
   };
   std::vector<std::size_t> got;
-  for (std::size_t i = 0; i < n; i += (i < 3990 ? 13 : 1)) {
+  for (std::size_t i = 0; i < n; i += (i < all_from ? stride : 1)) {
     got.clear();
     cells.query(x[i], y[i], h[i], true, got);
     std::vector<std::size_t> want;
@@ -160,4 +143,52 @@ TEST(CellList, WideCellsListedApartKeepTheNeighboursAndTheirOrder) {
     std::stable_sort(want.begin(), want.end(), [&](std::size_t a, std::size_t b) { return cell_of(a) < cell_of(b); });
     ASSERT_EQ(got, want) << "particle " << i;
   }
+}
+
+// n particles in the unit disk with h in [h_disk, 2 h_disk), and `escaped` more thrown out: fewer than
+// ten at r = 1.5-3 with h 1-2.5 (reaching well into the disk), or many in a sparse rim at r = 1.1-2 with
+// h log-uniform from 0.02 to 0.24 (the hot disk's escaped rim at late times: most a little wider than
+// the disk's, a tail of tens of times).
+void disk_with_escaped(std::size_t n, double h_disk, int escaped, std::vector<double>& x, std::vector<double>& y,
+                       std::vector<double>& h) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1), hu(h_disk, 2 * h_disk);
+  while (x.size() < n) {
+    const double a = u(rng), b = u(rng);
+    if (a * a + b * b > 1) continue;
+    x.push_back(a);
+    y.push_back(b);
+    h.push_back(hu(rng));
+  }
+  for (int k = 0; k < escaped; ++k) {
+    const double s = (k + 0.5) / escaped, phi = 1.1 * k;
+    const double r = escaped < 10 ? 1.5 + 0.3 * k : 1.1 + 0.9 * s;
+    x.push_back(r * std::cos(phi));
+    y.push_back(r * std::sin(phi));
+    h.push_back(escaped < 10 ? 1.0 + 0.3 * k : 0.02 * std::pow(12.0, s));
+  }
+}
+
+}  // namespace
+
+TEST(CellList, WideCellsListedApartKeepTheNeighboursAndTheirOrder) {
+  std::vector<double> x, y, h;
+  disk_with_escaped(4000, 0.02, 6, x, y, h);
+  CellList cells;
+  cells.build(x, y, h, 0.03);
+  ASSERT_LT(cells.symmetric_reach(), 0.05);
+  EXPECT_FALSE(cells.wide_cells_in_pyramid());  // six wide cells: a list
+  expect_symmetric_queries_exact(cells, x, y, h, 13, 3990);
+}
+
+// Many escaped particles (500 in a sparse rim beside 20 000 in the disk): the cells set apart are found
+// through the pyramid, and every query still returns the brute-force set in cell-index order.
+TEST(CellList, ManyWideCellsFoundThroughThePyramidKeepTheNeighboursAndTheirOrder) {
+  std::vector<double> x, y, h;
+  disk_with_escaped(20000, 0.008, 500, x, y, h);
+  CellList cells;
+  cells.build(x, y, h, 0.012);
+  ASSERT_LT(cells.symmetric_reach(), 0.02);  // the disk's h, not the rim's 0.24
+  EXPECT_TRUE(cells.wide_cells_in_pyramid());
+  expect_symmetric_queries_exact(cells, x, y, h, 37, 20000);
 }

@@ -22,6 +22,8 @@ class CellList {
   double cell() const { return cell_; }
   // How far a symmetric query searches cell by cell: the largest h outside the cells listed apart.
   double symmetric_reach() const { return h_box_; }
+  // Whether the cells set apart are found through the pyramid (many) rather than a list (a few).
+  bool wide_cells_in_pyramid() const { return pyramid_; }
 
  private:
   // Symmetric queries must visit every cell whose largest h reaches the point. A box as wide as the
