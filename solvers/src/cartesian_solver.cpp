@@ -415,9 +415,7 @@ void BasicCartesianSolver<Real>::interpolate(std::span<const Vec2> points, std::
     phi[n] = s->interpolate(phi_.data(), grid_.nx);
     g[n] = {s->interpolate(gx_.data(), grid_.nx), s->interpolate(gy_.data(), grid_.nx)};
   }
-  if (bad < np)
-    throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
-                     ") lies outside the interpolation region spanned by the outermost cell centres");
+  if (bad < np) throw_point_outside(points[bad]);
 }
 
 std::unique_ptr<GravitySolver> make_cartesian_solver(const CartesianGrid& grid, const CartesianOptions& options) {

@@ -23,6 +23,11 @@ std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y
   return CicStencil{i, j, u - i, v - j};
 }
 
+void throw_point_outside(Vec2 point) {
+  throw InputError("point (" + std::to_string(point.x) + ", " + std::to_string(point.y) +
+                   ") lies outside the interpolation region spanned by the outermost cell centres");
+}
+
 void check_particle_arrays(const ParticleView& p) {
   if (p.x.size() != p.m.size() || p.y.size() != p.m.size())
     throw InputError("particle arrays x, y, m differ in length");

@@ -458,8 +458,7 @@ void MpiCartesianSolver::interpolate(std::span<const Vec2> points, std::span<dou
     }
   }
   if (bad < n_points)  // the same points on every rank: every rank throws, before the collective
-    throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
-                     ") lies outside the interpolation region spanned by the outermost cell centres");
+    throw_point_outside(points[bad]);
   MPI_Allreduce(MPI_IN_PLACE, sums_.data(), static_cast<int>(sums_.size()), MPI_DOUBLE, MPI_SUM, comm_);
   for (std::size_t n = 0; n < n_points; ++n) {
     phi[n] = sums_[3 * n];

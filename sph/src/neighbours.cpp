@@ -107,11 +107,9 @@ void CellList::set_wide_cells_apart() {
   pyramid_ = any_wide_ && pyramid;
   wide_list_.clear();
   if (!any_wide_) return;
-  if (!pyramid_) {
-    for (std::size_t c = 0; c + 1 < start_.size(); ++c)
-      if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_list_.push_back(c);
-    return;
-  }
+  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+    if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_list_.push_back(c);
+  if (!pyramid_) return;
   // The pyramid of the cells set apart.
   level_nx_.assign(1, nx_);
   level_ny_.assign(1, ny_);
@@ -121,8 +119,7 @@ void CellList::set_wide_cells_apart() {
   }
   wide_hmax_.resize(level_nx_.size());
   wide_hmax_[0].assign(static_cast<std::size_t>(nx_) * ny_, 0.0);
-  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
-    if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_hmax_[0][c] = hmax_[c];
+  for (std::size_t c : wide_list_) wide_hmax_[0][c] = hmax_[c];
   for (std::size_t l = 1; l < level_nx_.size(); ++l) {
     const int bx = level_nx_[l - 1], by = level_ny_[l - 1];
     wide_hmax_[l].assign(static_cast<std::size_t>(level_nx_[l]) * level_ny_[l], 0.0);
@@ -171,7 +168,7 @@ void CellList::query(double xi, double yi, double radius, bool symmetric, std::v
   // The cells set apart that reach the point, merged in by index: those before c are visited, c
   // itself is left to the box. Per thread, kept: a query allocates nothing once warm.
   const std::size_t* listed_cells = wide_list_.data();
-  std::size_t listed = symmetric ? wide_list_.size() : 0;
+  std::size_t listed = symmetric && !pyramid_ ? wide_list_.size() : 0;
   if (symmetric && pyramid_) {
     thread_local std::vector<std::size_t> found;
     found.clear();

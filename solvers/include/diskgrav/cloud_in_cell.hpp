@@ -33,6 +33,9 @@ struct CicStencil {
 // cell centres (its cloud would reach past the grid).
 std::optional<CicStencil> cic_stencil(const CartesianGrid& g, double x, double y);
 
+// For an interpolation (both Cartesian solvers): the InputError for a point with no stencil.
+[[noreturn]] void throw_point_outside(Vec2 point);
+
 // For a deposit: InputError unless the particle arrays x, y, m have one length.
 void check_particle_arrays(const ParticleView& p);
 // For a deposit on either grid: InputError unless particle n's mass is finite and not negative.

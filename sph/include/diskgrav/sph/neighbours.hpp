@@ -50,7 +50,7 @@ class CellList {
   std::vector<double> hmax_;                // the largest h in each cell
   std::vector<double> bin_max_, bin_reach_, bin_box_;  // build()'s work arrays for choosing the split
   std::vector<std::size_t> bin_count_;
-  std::vector<std::size_t> wide_list_;     // the cells set apart, by index, when few enough for a list
+  std::vector<std::size_t> wide_list_;     // the cells set apart, by index (a query's list unless pyramid_)
   // Level 0: each cell's largest h if the cell is set apart, else 0; level l + 1: the largest of level
   // l's 2 x 2 blocks; the last level is a single block. level_nx_[l] x level_ny_[l] blocks each.
   std::vector<std::vector<double>> wide_hmax_;
