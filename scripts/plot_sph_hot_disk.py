@@ -166,6 +166,9 @@ def analyse(d):
         "h": grid_step(s),
         "temperature_exponent": scene_value(s, "disk.temperature_exponent", 1.0),  # runs before the key: 1
         "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
+        "inner_boundary": scene_value(s, "sph.inner_boundary", 0.0),               # runs before the key: none
+        "held": s["initial"].get("inner_boundary_held", 0),
+        "boundary_lz_over_L0": last["angular_momentum"].get("boundary", 0.0) / first["angular_momentum"]["total"],
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
         "cullen_dehnen": scene_value(s, "sph.cullen_dehnen", False),                # runs before the key: off
@@ -213,10 +216,10 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | inner boundary w (held) | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
@@ -224,19 +227,21 @@ def table(rows):
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
+        ib = "-" if not r["inner_boundary"] else f"{r['inner_boundary']:g} ({r['held']})"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
+                     f"{ib} | "
                      f"{r['alpha']:g}, {'Cullen-Dehnen' if r['cullen_dehnen'] else 'Balsara' if r['balsara'] else 'none'}{', integral gradients' if r['integral_gradients'] else ''} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "
                      f"{start} | {r['t_end']:g} | {r['steps']} | {q} | {pc} | "
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
     lines += ["", "| run | clamped mass at t = 0 | c = (gamma* T)^(1/2) at r = 1.5, 1.8 | mass beyond r = 2 at t = 0 / 8 / 16 / 32 | "
-                  "abs(dE/E) past run.max_energy_drift at |", "|---|---|---|---|---|"]
+                  "abs(dE/E) past run.max_energy_drift at | L taken by the inner boundary / L0 at t_end |", "|---|---|---|---|---|---|"]
     for r in rows:
         c = ", ".join(f"{v:.2f}" for v in r["sound_speed_t0"].values())
         m = " / ".join(f"{v:.3f}" for v in r["mass_beyond_2"].values())
         passed = "-" if r["energy_bound_passed_at"] is None else f"t = {r['energy_bound_passed_at']:.1f}"
-        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {c} | {m} | {passed} |")
+        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {c} | {m} | {passed} | {r['boundary_lz_over_L0']:.1e} |")
     lines += ["", "First time each 0.1-wide bin's sigma has changed by more than 5 % (sign of the change; bins "
                   "labelled by their inner edge):", "", "| run | " + " | ".join(f"{b['r']:g}" for b in rows[0]["front_5pc"]) + " |",
               "|---|" + "---|" * len(rows[0]["front_5pc"])]

@@ -177,6 +177,7 @@ Scene extract(const toml::table& t) {
   s.courant = r.num("sph.courant");
   s.force_factor = r.num("sph.force_factor");
   s.accretion_radius = r.num("sph.accretion_radius");
+  s.inner_boundary = r.num("sph.inner_boundary");
   s.solver = r.str("gravity.solver");
   s.threads = r.integer("gravity.threads");
   s.planner = r.str("gravity.planner");
@@ -242,6 +243,10 @@ Scene extract(const toml::table& t) {
   check_positive("sph.accretion_radius", s.accretion_radius);
   require(s.accretion_radius + s.inner_taper < s.disk_radius,
           "scene: sph.accretion_radius + disk.inner_taper must lie inside the disk");
+  check_non_negative("sph.inner_boundary", s.inner_boundary);
+  require(s.accretion_radius + s.inner_boundary < s.disk_radius,
+          fmt::format("scene: sph.accretion_radius + sph.inner_boundary = {} must lie inside the disk (radius {})",
+                      s.accretion_radius + s.inner_boundary, s.disk_radius));
   require(s.solver == "cartesian" || s.solver == "cylindrical" || s.solver == "none",
           fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", s.solver));
   require(s.threads >= 0, "scene: gravity.threads must not be negative");

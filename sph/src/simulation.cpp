@@ -20,6 +20,7 @@
 #include "diskgrav/error.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/provenance.hpp"
+#include "diskgrav/sph/inner_boundary.hpp"
 
 namespace diskgrav::sph {
 
@@ -121,6 +122,7 @@ void Simulation::compute_forces(double dt) {
   last_iterations_ = r ? r->iterations : 0;
   last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
+  state_.boundary_rates = take_held_forces(particles_, hydro_);
 }
 
 void Simulation::remove_particles() {
@@ -158,13 +160,19 @@ void Simulation::initialise() {
   if (smooth) smooth->apply(p);
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
+  // The inner boundary holds the particles with their velocities of t = 0, which the final force pass
+  // then leaves alone.
+  const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, scene_.accretion_radius + scene_.inner_boundary) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
   const std::int64_t clamped_count = state_.rim_clamped_count;
+  const BoundaryRates rates = state_.boundary_rates;
   state_ = RunState{};
   state_.rim_clamped_mass = clamped;
   state_.rim_clamped_count = clamped_count;
+  state_.boundary.count = held;
+  state_.boundary_rates = rates;
   state_.mass_not_placed = placed.mass_not_placed;
   const Budget b = particle_budget(p, hydro_);
   state_.energy0 = b.energy();
@@ -177,7 +185,8 @@ void Simulation::initialise() {
               {"mass_inside_accretion_radius_not_placed", placed.mass_not_placed},
               {"rim_clamped_mass", clamped},
               {"rim_clamped_count", clamped_count},
-              {"rim_clamped_fraction", clamped / placed.mass_placed}};
+              {"rim_clamped_fraction", clamped / placed.mass_placed},
+              {"inner_boundary_held", held}};
   if (glass_.steps > 0)
     initial_["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
                          {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},
@@ -250,7 +259,10 @@ double Simulation::step(double limit) {
   auto t = PhaseClock::now();
   const double nested = timers_.total();
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
-  leapfrog_.step(particles_, dt, [&] { remove_particles(); }, [&] { compute_forces(dt); });
+  const BoundaryRates before = state_.boundary_rates;
+  leapfrog_.step(particles_, dt, [&] { remove_particles(); place_held(particles_, state_.time + dt); },
+                 [&] { compute_forces(dt); });
+  add_to_tally(state_.boundary, before, state_.boundary_rates, dt);
   state_.time += dt;
   ++state_.step;
   // The time step, kicks and drift: the step's time less the phases timed inside it.
@@ -262,20 +274,21 @@ double Simulation::step(double limit) {
 
 double Simulation::drift_energy() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double e = b.energy() + state_.accreted.energy + state_.lost.energy;
+  const double e = b.energy() + state_.accreted.energy + state_.lost.energy + state_.boundary.energy;
   return std::abs(e - state_.energy0) / std::abs(state_.energy0);
 }
 
 double Simulation::drift_lz() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double l = b.lz + state_.accreted.lz + state_.lost.lz;
+  const double l = b.lz + state_.accreted.lz + state_.lost.lz + state_.boundary.lz;
   return state_.lz0 != 0 ? std::abs(l - state_.lz0) / std::abs(state_.lz0) : 0.0;
 }
 
 void Simulation::write_output(const std::filesystem::path& out, const std::string& file) {
   auto t = PhaseClock::now();
   if (!file.empty()) write_snapshot(out / file, snapshot(), omp_get_max_threads());
-  nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
+  nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.boundary,
+                                           state_.time);
   rec["step"] = state_.step;
   rec["snapshot"] = file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file);
   // In budget mode the sweeps are fixed and the residual left after them is what grows with the
