@@ -71,6 +71,8 @@ TEST(Scene, BadInputNamesTheKey) {
             std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=-0.1"}); }).find("disk.inner_taper"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"disk.inner_taper=1.9"}); }).find("disk.inner_taper"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"sph.inner_boundary=-0.1"}); }).find("sph.inner_boundary"), std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"sph.inner_boundary=1.9"}); }).find("sph.inner_boundary"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"glass_steps=-1"}); }).find("particles.glass_steps"), std::string::npos);
   // The Cullen-Dehnen switch replaces Balsara's; both on is a contradiction, not a silent choice.
