@@ -168,7 +168,6 @@ def analyse(d):
         "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
         "inner_boundary": scene_value(s, "sph.inner_boundary", 0.0),               # runs before the key: none
         "held": s["initial"].get("inner_boundary_held", 0),
-        "boundary_lz_over_L0": last["angular_momentum"].get("boundary", 0.0) / first["angular_momentum"]["total"],
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
         "cullen_dehnen": scene_value(s, "sph.cullen_dehnen", False),                # runs before the key: off
@@ -236,12 +235,12 @@ def table(rows):
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
     lines += ["", "| run | clamped mass at t = 0 | c = (gamma* T)^(1/2) at r = 1.5, 1.8 | mass beyond r = 2 at t = 0 / 8 / 16 / 32 | "
-                  "abs(dE/E) past run.max_energy_drift at | L taken by the inner boundary / L0 at t_end |", "|---|---|---|---|---|---|"]
+                  "abs(dE/E) past run.max_energy_drift at |", "|---|---|---|---|---|"]
     for r in rows:
         c = ", ".join(f"{v:.2f}" for v in r["sound_speed_t0"].values())
         m = " / ".join(f"{v:.3f}" for v in r["mass_beyond_2"].values())
         passed = "-" if r["energy_bound_passed_at"] is None else f"t = {r['energy_bound_passed_at']:.1f}"
-        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {c} | {m} | {passed} | {r['boundary_lz_over_L0']:.1e} |")
+        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {c} | {m} | {passed} |")
     lines += ["", "First time each 0.1-wide bin's sigma has changed by more than 5 % (sign of the change; bins "
                   "labelled by their inner edge):", "", "| run | " + " | ".join(f"{b['r']:g}" for b in rows[0]["front_5pc"]) + " |",
               "|---|" + "---|" * len(rows[0]["front_5pc"])]

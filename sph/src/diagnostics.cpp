@@ -146,8 +146,7 @@ nlohmann::json Diagnostics::axes() const {
 }
 
 nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
-                                   const Tally& accreted, const Tally& lost, const Tally& boundary,
-                                   double time) const {
+                                   const Tally& accreted, const Tally& lost, double time) const {
   const RadialProfile prof = azimuthal_average(p, scene_.r_max, static_cast<int>(scene_.bins));
   const FlowProfile flow = flow_profile(p, scene_.r_max, static_cast<int>(scene_.bins));
   // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
@@ -209,13 +208,11 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       {"momentum", {{"px", b.px + accreted.px + lost.px}, {"py", b.py + accreted.py + lost.py},
                     {"px_particles", b.px}, {"py_particles", b.py}}},
       {"angular_momentum", {{"particles", b.lz}, {"accreted", accreted.lz}, {"lost", lost.lz},
-                            {"boundary", boundary.lz}, {"total", b.lz + accreted.lz + lost.lz + boundary.lz}}},
+                            {"total", b.lz + accreted.lz + lost.lz}}},
       {"energy", {{"kinetic", b.kinetic}, {"thermal", b.thermal}, {"potential", b.potential},
-                  {"removed", removed_energy}, {"boundary", boundary.energy},
-                  {"total", b.energy() + removed_energy + boundary.energy}}},
+                  {"removed", removed_energy}, {"total", b.energy() + removed_energy}}},
       {"accreted", tally_json(accreted)},
       {"lost", tally_json(lost)},
-      {"inner_boundary", {{"held", boundary.count}, {"lz", boundary.lz}, {"energy", boundary.energy}}},
       {"jeans_cells", {{"min", std::isfinite(jeans_min) ? nlohmann::json(jeans_min) : nlohmann::json(nullptr)},
                        {"fraction_below_4", p.size() ? static_cast<double>(below) / p.size() : 0.0}}},
       {"smoothing_support", spread(p.h)},

@@ -16,8 +16,7 @@ const std::vector<Particles::Field>& Particles::fields() {
       {"vsig", &Particles::vsig},     {"phi_self", &Particles::phi_self},
       {"phi_central", &Particles::phi_central},
       {"alpha", &Particles::alpha, true},  {"divv_old", &Particles::divv_old, true},
-      {"orbit_r", &Particles::orbit_r, true},  {"orbit_phase", &Particles::orbit_phase, true},
-      {"orbit_omega", &Particles::orbit_omega, true},
+      {"held_r", &Particles::held_r, true},
   };
   return f;
 }

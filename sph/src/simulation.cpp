@@ -122,7 +122,7 @@ void Simulation::compute_forces(double dt) {
   last_iterations_ = r ? r->iterations : 0;
   last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
-  state_.boundary_rates = take_held_forces(particles_, hydro_);
+  drop_radial_forces_of_held(particles_);
 }
 
 void Simulation::remove_particles() {
@@ -160,19 +160,15 @@ void Simulation::initialise() {
   if (smooth) smooth->apply(p);
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
-  // The inner boundary holds the particles with their velocities of t = 0, which the final force pass
-  // then leaves alone.
+  // The inner boundary holds the particles at their radii from here on (the final force pass is theirs).
   const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, scene_.accretion_radius + scene_.inner_boundary) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
   const std::int64_t clamped_count = state_.rim_clamped_count;
-  const BoundaryRates rates = state_.boundary_rates;
   state_ = RunState{};
   state_.rim_clamped_mass = clamped;
   state_.rim_clamped_count = clamped_count;
-  state_.boundary.count = held;
-  state_.boundary_rates = rates;
   state_.mass_not_placed = placed.mass_not_placed;
   const Budget b = particle_budget(p, hydro_);
   state_.energy0 = b.energy();
@@ -259,10 +255,8 @@ double Simulation::step(double limit) {
   auto t = PhaseClock::now();
   const double nested = timers_.total();
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
-  const BoundaryRates before = state_.boundary_rates;
-  leapfrog_.step(particles_, dt, [&] { remove_particles(); place_held(particles_, state_.time + dt); },
+  leapfrog_.step(particles_, dt, [&] { remove_particles(); return_held_to_circles(particles_); },
                  [&] { compute_forces(dt); });
-  add_to_tally(state_.boundary, before, state_.boundary_rates, dt);
   state_.time += dt;
   ++state_.step;
   // The time step, kicks and drift: the step's time less the phases timed inside it.
@@ -274,21 +268,20 @@ double Simulation::step(double limit) {
 
 double Simulation::drift_energy() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double e = b.energy() + state_.accreted.energy + state_.lost.energy + state_.boundary.energy;
+  const double e = b.energy() + state_.accreted.energy + state_.lost.energy;
   return std::abs(e - state_.energy0) / std::abs(state_.energy0);
 }
 
 double Simulation::drift_lz() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double l = b.lz + state_.accreted.lz + state_.lost.lz + state_.boundary.lz;
+  const double l = b.lz + state_.accreted.lz + state_.lost.lz;
   return state_.lz0 != 0 ? std::abs(l - state_.lz0) / std::abs(state_.lz0) : 0.0;
 }
 
 void Simulation::write_output(const std::filesystem::path& out, const std::string& file) {
   auto t = PhaseClock::now();
   if (!file.empty()) write_snapshot(out / file, snapshot(), omp_get_max_threads());
-  nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.boundary,
-                                           state_.time);
+  nlohmann::json rec = diagnostics_.record(particles_, hydro_, gravity_, state_.accreted, state_.lost, state_.time);
   rec["step"] = state_.step;
   rec["snapshot"] = file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file);
   // In budget mode the sweeps are fixed and the residual left after them is what grows with the

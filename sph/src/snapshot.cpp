@@ -3,9 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <array>
-#include <utility>
-
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/h5_file.hpp"
@@ -41,13 +38,6 @@ constexpr CountField count_fields[] = {{"step", &RunState::step},
                                        {"rim_clamped_count", &RunState::rim_clamped_count},
                                        {"gravity_iterations", &RunState::gravity_iterations}};
 
-// The tallies with their attribute prefixes (the boundary's last: older snapshots lack it).
-template <class State>
-auto tallies(State& s) {
-  using T = decltype(&s.accreted);
-  return std::array<std::pair<const char*, T>, 3>{{{"accreted", &s.accreted}, {"lost", &s.lost}, {"boundary", &s.boundary}}};
-}
-
 }  // namespace
 
 void write_snapshot(const std::filesystem::path& path, const Snapshot& s, int threads) {
@@ -61,12 +51,10 @@ void write_snapshot(const std::filesystem::path& path, const Snapshot& s, int th
     if (!s.warm_state.empty()) f.write("gravity_warm_state", s.warm_state, {s.warm_state.size()});
     for (const StateField& sf : state_fields) f.attribute(sf.name, s.state.*sf.member);
     for (const CountField& cf : count_fields) f.attribute(cf.name, s.state.*cf.member);
-    for (auto [prefix, t] : tallies(s.state)) {
+    for (auto [prefix, t] : {std::pair{"accreted", &s.state.accreted}, {"lost", &s.state.lost}}) {
       for (const TallyField& tf : tally_fields) f.attribute(fmt::format("{}_{}", prefix, tf.name), t->*tf.member);
       f.attribute(fmt::format("{}_count", prefix), static_cast<std::int64_t>(t->count));
     }
-    f.attribute("boundary_rate_lz", s.state.boundary_rates.lz);
-    f.attribute("boundary_rate_energy", s.state.boundary_rates.energy);
     f.attribute("scene", s.scene_name);
     f.attribute("scene_toml", s.scene_text);
     f.attribute("solver", s.solver);
@@ -100,13 +88,9 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   if (f.has_dataset("gravity_warm_state")) s.warm_state = f.read_1d("gravity_warm_state");
   for (const StateField& sf : state_fields) s.state.*sf.member = f.read_double(sf.name);
   for (const CountField& cf : count_fields) s.state.*cf.member = f.read_int(cf.name);
-  for (auto [prefix, t] : tallies(s.state)) {
-    // The boundary's attributes are newer than the snapshot layout: absent, no boundary.
-    if (t == &s.state.boundary && !f.has_attribute("boundary_count")) break;
+  for (auto [prefix, t] : {std::pair{"accreted", &s.state.accreted}, {"lost", &s.state.lost}}) {
     for (const TallyField& tf : tally_fields) t->*tf.member = f.read_double(fmt::format("{}_{}", prefix, tf.name));
     t->count = f.read_int(fmt::format("{}_count", prefix));
-    if (t == &s.state.boundary)
-      s.state.boundary_rates = {f.read_double("boundary_rate_lz"), f.read_double("boundary_rate_energy")};
   }
   s.scene_name = f.read_string("scene");
   s.scene_text = f.read_string("scene_toml");

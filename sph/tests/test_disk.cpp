@@ -1,9 +1,9 @@
 // The whole run on small disks: a hot Maclaurin disk (no rings) keeps sigma(r) and conserves angular
 // momentum on each grid over a capped time; total mass is exactly accounted for; a restart from a
 // snapshot continues bit for bit (Cartesian, cylindrical with its SOR warm state, the Cullen-Dehnen
-// switch's state and the inner boundary's orbits and tally); that switch stays low in the disk's shear;
-// the inner boundary keeps its particles on their circles, closes the angular-momentum budget with its
-// tally and holds the hot disk outside it.
+// switch's state and the inner boundary's radii); that switch stays low in the disk's shear; the inner
+// boundary keeps its particles on their circles, conserves angular momentum and holds the hot disk
+// outside it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,9 +108,6 @@ void restart_is_exact(const std::vector<std::string>& extra, const std::string& 
   EXPECT_EQ(x.particles.id, y.particles.id);
   EXPECT_EQ(x.warm_state, y.warm_state);
   EXPECT_EQ(x.state.gravity_iterations, y.state.gravity_iterations);
-  EXPECT_EQ(x.state.boundary.lz, y.state.boundary.lz);
-  EXPECT_EQ(x.state.boundary.energy, y.state.boundary.energy);
-  EXPECT_EQ(x.state.boundary_rates.lz, y.state.boundary_rates.lz);
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
 }
@@ -153,13 +150,13 @@ TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
   restart_is_exact({"gravity.solver=cylindrical", "gravity.budget=1"}, "cylindrical");
 }
 
-// The held particles' orbits are per-particle snapshot fields; the tally and the last rates attributes.
+// The held radii are a per-particle snapshot field.
 TEST(Restart, InnerBoundaryContinuesBitForBit) { restart_is_exact({"sph.inner_boundary=0.15"}, "inner_boundary"); }
 
 // Held particles (sph.inner_boundary = 0.15: those placed inside r = 0.25) stay on their circles through
-// the kicks and the drift: radius, phase theta0 + Omega t, tangential speed Omega r and entropy exact to
-// rounding, while the free particles next to them move off their circles.
-TEST(InnerBoundary, HeldParticlesKeepTheirCircles) {
+// the kicks and the drift, radius exact to rounding and no radial velocity, while the tangential forces
+// turn them (their angular momentum changes) and the free particles next to them move in r.
+TEST(InnerBoundary, HeldParticlesStayOnTheirCircles) {
   Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "disk.temperature_exponent=2"}));
   sim.initialise();
   const Particles p0 = sim.particles();
@@ -167,9 +164,8 @@ TEST(InnerBoundary, HeldParticlesKeepTheirCircles) {
   ASSERT_GT(held, 10);
   while (sim.state().time < 0.3) sim.step(1.0);
   const Particles& p = sim.particles();
-  const double t = sim.state().time;
   std::int64_t still_held = 0;
-  double free_moved = 0;
+  double free_moved = 0, turned = 0;
   for (std::size_t i = 0, j = 0; i < p.size(); ++i) {
     while (p0.id[j] != p.id[i]) ++j;  // removal keeps the order
     const double r = std::hypot(p.x[i], p.y[i]), r0 = std::hypot(p0.x[j], p0.y[j]);
@@ -179,44 +175,44 @@ TEST(InnerBoundary, HeldParticlesKeepTheirCircles) {
     }
     ++still_held;
     EXPECT_NEAR(r, r0, 1e-14);
-    const double theta = std::atan2(p0.y[j], p0.x[j]) + p.orbit_omega[i] * t;
-    EXPECT_NEAR(p.x[i], r0 * std::cos(theta), 1e-13);
-    EXPECT_NEAR(p.y[i], r0 * std::sin(theta), 1e-13);
-    EXPECT_NEAR(p.x[i] * p.vy[i] - p.y[i] * p.vx[i], p0.x[j] * p0.vy[j] - p0.y[j] * p0.vx[j], 1e-13);
     EXPECT_NEAR(p.x[i] * p.vx[i] + p.y[i] * p.vy[i], 0.0, 1e-13);  // no radial velocity
-    EXPECT_EQ(p.entropy[i], p0.entropy[j]);
+    const double l = p.x[i] * p.vy[i] - p.y[i] * p.vx[i], l0 = p0.x[j] * p0.vy[j] - p0.y[j] * p0.vx[j];
+    turned = std::max(turned, std::abs(l - l0) / l0);
   }
   EXPECT_EQ(still_held, held);
-  std::printf("%lld held to t = %.3f; largest radial excursion of a free particle inside r = 0.35: %.2e\n",
-              static_cast<long long>(held), t, free_moved);
+  std::printf("%lld held to t = %.3f: largest relative change of a held particle's L %.2e; largest radial "
+              "excursion of a free particle inside r = 0.35 %.2e\n",
+              static_cast<long long>(held), sim.state().time, turned, free_moved);
+  EXPECT_GT(turned, 1e-6);
   EXPECT_GT(free_moved, 1e-4);
 }
 
-// Without self-gravity (M_c = 1 in its place) the forces on the particles are the SPH pair forces, central,
-// and the central body's, radial: the angular momentum of particles + removed + the boundary's tally is
-// conserved to rounding, while the tally itself (what the held particles took) is many orders larger.
-TEST(InnerBoundary, TallyClosesTheAngularMomentumBudget) {
-  const auto dir = temp_dir("inner_boundary_budget");
-  Simulation sim(load_scene(hot_disk, {"particles=1500", "t_end=1", "run.outputs=[]", "sph.inner_boundary=0.15",
-                                       "disk.temperature_exponent=2", "gravity.solver=none", "disk.central_mass=1.0"}));
+// The hold is a radial constraint: no torque. Without self-gravity (M_c = 1 in its place) every force is
+// a central SPH pair force or the central body's, so the total angular momentum is conserved to
+// rounding, while the held ring's own L changes by far more (it trades torque with the disk).
+TEST(InnerBoundary, ConservesAngularMomentum) {
+  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "disk.temperature_exponent=2",
+                                       "gravity.solver=none", "disk.central_mass=1.0"}));
   sim.initialise();
-  ASSERT_EQ(sim.run(dir, false), RunStatus::finished) << sim.message();
-  const nlohmann::json s = read_series(dir);
-  const auto& last = s["records"].back();
-  const double l0 = s["records"].front()["angular_momentum"]["total"];
-  const double taken = last["angular_momentum"]["boundary"], drift = last["drift"]["angular_momentum"];
-  const double e0 = s["records"].front()["energy"]["total"];
-  const double e_taken = last["energy"]["boundary"], e_drift = last["drift"]["energy"];
-  std::printf("t = 1: L taken by the boundary %.2e L0, |dL/L| with it %.2e; E taken %.2e E0, |dE/E| %.2e\n",
-              taken / l0, drift, e_taken / e0, e_drift);
-  EXPECT_GT(std::abs(taken / l0), 1e-7);
+  auto ring_l = [&] {
+    const Particles& p = sim.particles();
+    double l = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (is_held(p, i)) l += p.m[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]);
+    return l;
+  };
+  const double l0 = particle_budget(sim.particles(), sim.hydro()).lz, ring0 = ring_l();
+  while (sim.state().time < 1.0) sim.step(1.0 - sim.state().time);
+  const Particles& p = sim.particles();
+  const double l = particle_budget(p, sim.hydro()).lz + sim.state().accreted.lz + sim.state().lost.lz;
+  const double traded = std::abs(ring_l() - ring0) / std::abs(l0), drift = std::abs(l - l0) / std::abs(l0);
+  std::printf("t = 1: the held ring's L changed by %.2e L0; |dL/L| of the whole %.2e\n", traded, drift);
+  EXPECT_GT(traded, 1e-6);
   EXPECT_LT(drift, 1e-12);
-  EXPECT_LT(e_drift, 0.01 * std::abs(e_taken / e0));  // energy: the leapfrog's own error on top
-  std::filesystem::remove_all(dir);
 }
 
 // The hot disk of the study (4000 particles, T ~ sigma^2, the CTest grid) to t = 8, about half an orbit
-// at r = 1.6: with the boundary held inside r = 0.25, sigma over [0.7, 1.6] stays within 5 %
+// at r = 1.6: with the ring held inside r = 0.25 sigma over [0.7, 1.6] stays within 5 %
 // (without it the same measure is 8 %, results/sph/hot-disk/inner-boundary/).
 TEST(InnerBoundary, HoldsTheHotDiskOutsideIt) {
   const auto dir = temp_dir("inner_boundary_hot_disk");

@@ -52,10 +52,8 @@ class Diagnostics {
  public:
   Diagnostics(const Scene& scene, const DiskModel& disk) : scene_(scene), disk_(disk) {}
   // The record of one output (the run adds step, gravity iterations, drift and ring growth rates).
-  // boundary: what the inner boundary's held particles took from the disk (inner_boundary.hpp),
-  // counted in the angular momentum and energy totals as the removed particles are.
   nlohmann::json record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
-                        const Tally& accreted, const Tally& lost, const Tally& boundary, double time) const;
+                        const Tally& accreted, const Tally& lost, double time) const;
   // Fixed-binning axes of the series.
   nlohmann::json axes() const;
 

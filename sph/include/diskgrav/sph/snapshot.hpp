@@ -1,7 +1,7 @@
 // SPH snapshots (DESIGN.md "Files"): one HDF5 file per output, every particle array as a 1D dataset
 // (x, y, vx, vy, m, h, sigma, entropy, the derived fields and accelerations, id), scalars and the run
 // state as root attributes (time, step, solver, scene name and the full merged scene text, removal
-// and inner-boundary tallies, initial budgets), the cylindrical solver's warm state as a dataset, provenance attributes.
+// tallies, initial budgets), the cylindrical solver's warm state as a dataset, provenance attributes.
 // Everything a restart needs; written atomically.
 #pragma once
 #include <cstdint>
@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "diskgrav/sph/gravity_coupling.hpp"
-#include "diskgrav/sph/inner_boundary.hpp"
 #include "diskgrav/sph/particles.hpp"
 
 namespace diskgrav::sph {
@@ -20,10 +19,6 @@ struct RunState {
   std::int64_t step = 0;
   std::int64_t output = 0;  // snapshots written after t = 0 (the last one's number)
   Tally accreted, lost;
-  // The inner boundary's tally (lz, energy taken from the disk; count: particles held) and the rates of
-  // the last force pass, the first half of the next step's trapezoid.
-  Tally boundary;
-  BoundaryRates boundary_rates;
   double energy0 = 0, lz0 = 0;  // totals at t = 0, the references of the drift checks
   double rim_clamped_mass = 0, mass_not_placed = 0;
   std::int64_t rim_clamped_count = 0;
