@@ -212,11 +212,11 @@ TEST(InnerBoundary, ConservesAngularMomentum) {
 }
 
 // The hot disk of the study (4000 particles, T ~ sigma^2, the CTest grid) to t = 8, about half an orbit
-// at r = 1.6: with the ring held inside r = 0.25 sigma over [0.7, 1.6] stays within 5 %
-// (without it the same measure is 8 %, results/sph/hot-disk/inner-boundary/).
+// at r = 1.6: with the ring held inside r = 0.4 sigma over [0.7, 1.6] stays within 5 % (without it the
+// same measure is 8 %, with the ring inside r = 0.25 4 %; results/sph/hot-disk/inner-boundary/).
 TEST(InnerBoundary, HoldsTheHotDiskOutsideIt) {
   const auto dir = temp_dir("inner_boundary_hot_disk");
-  Simulation sim(load_scene(hot_disk, {"t_end=8", "run.outputs=[]", "sph.inner_boundary=0.15",
+  Simulation sim(load_scene(hot_disk, {"t_end=8", "run.outputs=[]", "sph.inner_boundary=0.3",
                                        "disk.temperature_exponent=2", "run.ignore_drift=true"}));
   sim.initialise();
   ASSERT_EQ(sim.run(dir, false), RunStatus::finished) << sim.message();
