@@ -161,7 +161,8 @@ void Simulation::initialise() {
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
   // The inner boundary holds the particles at their radii from here on (the final force pass is theirs).
-  const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, scene_.accretion_radius + scene_.inner_boundary) : 0;
+  const double hold_radius = scene_.accretion_radius + scene_.inner_boundary;
+  const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, hold_radius) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
