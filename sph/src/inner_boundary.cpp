@@ -7,15 +7,26 @@ namespace diskgrav::sph {
 
 bool is_held(const Particles& p, std::size_t i) { return p.held_r[i] > 0; }
 
-std::int64_t hold_inside(Particles& p, double radius) {
+namespace {
+template <class Beyond>
+std::int64_t hold_where(Particles& p, Beyond beyond) {
   std::int64_t held = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = std::hypot(p.x[i], p.y[i]);
-    if (!(r < radius) || r == 0) continue;
+    if (!beyond(r) || r == 0) continue;
     p.held_r[i] = r;
     ++held;
   }
   return held;
+}
+}  // namespace
+
+std::int64_t hold_inside(Particles& p, double radius) {
+  return hold_where(p, [radius](double r) { return r < radius; });
+}
+
+std::int64_t hold_outside(Particles& p, double radius) {
+  return hold_where(p, [radius](double r) { return r > radius; });
 }
 
 void return_held_to_circles(Particles& p) {

@@ -178,6 +178,7 @@ Scene extract(const toml::table& t) {
   s.force_factor = r.num("sph.force_factor");
   s.accretion_radius = r.num("sph.accretion_radius");
   s.inner_boundary = r.num("sph.inner_boundary");
+  s.outer_boundary = r.num("sph.outer_boundary");
   s.solver = r.str("gravity.solver");
   s.threads = r.integer("gravity.threads");
   s.planner = r.str("gravity.planner");
@@ -247,6 +248,10 @@ Scene extract(const toml::table& t) {
   require(s.accretion_radius + s.inner_boundary < s.disk_radius,
           fmt::format("scene: sph.accretion_radius + sph.inner_boundary = {} must lie inside the disk (radius {})",
                       s.accretion_radius + s.inner_boundary, s.disk_radius));
+  check_non_negative("sph.outer_boundary", s.outer_boundary);
+  require(s.accretion_radius + s.inner_boundary < s.disk_radius - s.outer_boundary,
+          fmt::format("scene: sph.outer_boundary = {} reaches the inner boundary or the accretion radius (disk radius {})",
+                      s.outer_boundary, s.disk_radius));
   require(s.solver == "cartesian" || s.solver == "cylindrical" || s.solver == "none",
           fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", s.solver));
   require(s.threads >= 0, "scene: gravity.threads must not be negative");

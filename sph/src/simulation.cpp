@@ -163,6 +163,8 @@ void Simulation::initialise() {
   // The inner boundary holds the particles at their radii from here on (the final force pass is theirs).
   const double hold_radius = scene_.accretion_radius + scene_.inner_boundary;
   const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, hold_radius) : 0;
+  const std::int64_t held_outer =
+      scene_.outer_boundary > 0 ? hold_outside(p, scene_.disk_radius - scene_.outer_boundary) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
@@ -183,7 +185,8 @@ void Simulation::initialise() {
               {"rim_clamped_mass", clamped},
               {"rim_clamped_count", clamped_count},
               {"rim_clamped_fraction", clamped / placed.mass_placed},
-              {"inner_boundary_held", held}};
+              {"inner_boundary_held", held},
+              {"outer_boundary_held", held_outer}};
   if (glass_.steps > 0)
     initial_["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
                          {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},

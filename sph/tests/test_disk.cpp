@@ -151,26 +151,33 @@ TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
 }
 
 // The held radii are a per-particle snapshot field.
-TEST(Restart, InnerBoundaryContinuesBitForBit) { restart_is_exact({"sph.inner_boundary=0.15"}, "inner_boundary"); }
+TEST(Restart, BoundaryRingsContinueBitForBit) {
+  restart_is_exact({"sph.inner_boundary=0.15", "sph.outer_boundary=0.2"}, "boundary_rings");
+}
 
-// Held particles (sph.inner_boundary = 0.15: those placed inside r = 0.25) stay on their circles through
-// the kicks and the drift, radius exact to rounding and no radial velocity, while the tangential forces
-// turn them (their angular momentum changes) and the free particles next to them move in r.
-TEST(InnerBoundary, HeldParticlesStayOnTheirCircles) {
-  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "disk.temperature_exponent=2"}));
+// Held particles (sph.inner_boundary = 0.15 and sph.outer_boundary = 0.2: those placed inside r = 0.25
+// and beyond r = 1.8) stay on their circles through the kicks and the drift, radius exact to rounding and
+// no radial velocity, while the tangential forces turn them (their angular momentum changes) and the
+// free particles next to them move in r.
+TEST(BoundaryRings, HeldParticlesStayOnTheirCircles) {
+  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "sph.outer_boundary=0.2",
+                                       "disk.temperature_exponent=2"}));
   sim.initialise();
   const Particles p0 = sim.particles();
-  const std::int64_t held = sim.initial_report()["inner_boundary_held"];
-  ASSERT_GT(held, 10);
+  const std::int64_t inner = sim.initial_report()["inner_boundary_held"];
+  const std::int64_t outer = sim.initial_report()["outer_boundary_held"];
+  ASSERT_GT(inner, 10);
+  ASSERT_GT(outer, 10);
   while (sim.state().time < 0.3) sim.step(1.0);
   const Particles& p = sim.particles();
   std::int64_t still_held = 0;
-  double free_moved = 0, turned = 0;
+  double free_moved_inner = 0, free_moved_outer = 0, turned = 0;
   for (std::size_t i = 0, j = 0; i < p.size(); ++i) {
     while (p0.id[j] != p.id[i]) ++j;  // removal keeps the order
     const double r = std::hypot(p.x[i], p.y[i]), r0 = std::hypot(p0.x[j], p0.y[j]);
     if (!is_held(p, i)) {
-      if (r0 < 0.35) free_moved = std::max(free_moved, std::abs(r - r0));
+      if (r0 < 0.35) free_moved_inner = std::max(free_moved_inner, std::abs(r - r0));
+      if (r0 > 1.7) free_moved_outer = std::max(free_moved_outer, std::abs(r - r0));
       continue;
     }
     ++still_held;
@@ -179,19 +186,22 @@ TEST(InnerBoundary, HeldParticlesStayOnTheirCircles) {
     const double l = p.x[i] * p.vy[i] - p.y[i] * p.vx[i], l0 = p0.x[j] * p0.vy[j] - p0.y[j] * p0.vx[j];
     turned = std::max(turned, std::abs(l - l0) / l0);
   }
-  EXPECT_EQ(still_held, held);
-  std::printf("%lld held to t = %.3f: largest relative change of a held particle's L %.2e; largest radial "
-              "excursion of a free particle inside r = 0.35 %.2e\n",
-              static_cast<long long>(held), sim.state().time, turned, free_moved);
+  EXPECT_EQ(still_held, inner + outer);
+  std::printf("%lld + %lld held to t = %.3f: largest relative change of a held particle's L %.2e; largest radial "
+              "excursion of a free particle inside r = 0.35 %.2e, beyond r = 1.7 %.2e\n",
+              static_cast<long long>(inner), static_cast<long long>(outer), sim.state().time, turned,
+              free_moved_inner, free_moved_outer);
   EXPECT_GT(turned, 1e-6);
-  EXPECT_GT(free_moved, 1e-4);
+  EXPECT_GT(free_moved_inner, 1e-4);
+  EXPECT_GT(free_moved_outer, 1e-4);
 }
 
 // The hold is a radial constraint: no torque. Without self-gravity (M_c = 1 in its place) every force is
 // a central SPH pair force or the central body's, so the total angular momentum is conserved to
-// rounding, while the held ring's own L changes by far more (it trades torque with the disk).
-TEST(InnerBoundary, ConservesAngularMomentum) {
-  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "disk.temperature_exponent=2",
+// rounding, while the held rings' own L changes by far more (they trade torque with the disk).
+TEST(BoundaryRings, ConservesAngularMomentum) {
+  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "sph.outer_boundary=0.2",
+                                       "disk.temperature_exponent=2",
                                        "gravity.solver=none", "disk.central_mass=1.0"}));
   sim.initialise();
   auto ring_l = [&] {
@@ -206,7 +216,7 @@ TEST(InnerBoundary, ConservesAngularMomentum) {
   const Particles& p = sim.particles();
   const double l = particle_budget(p, sim.hydro()).lz + sim.state().accreted.lz + sim.state().lost.lz;
   const double traded = std::abs(ring_l() - ring0) / std::abs(l0), drift = std::abs(l - l0) / std::abs(l0);
-  std::printf("t = 1: the held ring's L changed by %.2e L0; |dL/L| of the whole %.2e\n", traded, drift);
+  std::printf("t = 1: the held rings' L changed by %.2e L0; |dL/L| of the whole %.2e\n", traded, drift);
   EXPECT_GT(traded, 1e-6);
   EXPECT_LT(drift, 1e-12);
 }
@@ -214,7 +224,7 @@ TEST(InnerBoundary, ConservesAngularMomentum) {
 // The hot disk of the study (4000 particles, T ~ sigma^2, the CTest grid) to t = 8, about half an orbit
 // at r = 1.6: with the ring held inside r = 0.4 sigma over [0.7, 1.6] stays within 5 % (without it the
 // same measure is 8 %, with the ring inside r = 0.25 4 %; results/sph/hot-disk/inner-boundary/).
-TEST(InnerBoundary, HoldsTheHotDiskOutsideIt) {
+TEST(BoundaryRings, InnerRingHoldsTheHotDiskOutsideIt) {
   const auto dir = temp_dir("inner_boundary_hot_disk");
   Simulation sim(load_scene(hot_disk, {"t_end=8", "run.outputs=[]", "sph.inner_boundary=0.3",
                                        "disk.temperature_exponent=2", "run.ignore_drift=true"}));

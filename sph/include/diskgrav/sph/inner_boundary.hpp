@@ -15,6 +15,8 @@ namespace diskgrav::sph {
 
 // Holds every particle with r < radius at its present r (Particles::held_r). Returns their number.
 std::int64_t hold_inside(Particles& p, double radius);
+// The same for every particle with r > radius (the outer boundary, sph.outer_boundary).
+std::int64_t hold_outside(Particles& p, double radius);
 bool is_held(const Particles& p, std::size_t i);
 
 // After a drift, which moves a held particle along a straight line off its circle: back onto the

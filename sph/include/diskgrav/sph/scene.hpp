@@ -22,7 +22,8 @@ struct Scene {
   // [particles]
   std::int64_t particles = 0, seed = 0, glass_steps = 0;
   // [sph]
-  double eta = 0, alpha = 0, courant = 0, force_factor = 0, accretion_radius = 0, inner_boundary = 0;
+  double eta = 0, alpha = 0, courant = 0, force_factor = 0, accretion_radius = 0, inner_boundary = 0,
+         outer_boundary = 0;
   bool balsara = true, cullen_dehnen = false, integral_gradients = false;
   // [gravity]
   std::string solver, planner, kernel, accel, mode;
