@@ -168,6 +168,8 @@ def analyse(d):
         "inner_taper": scene_value(s, "disk.inner_taper", 0.0),                    # runs before the key: none
         "inner_boundary": scene_value(s, "sph.inner_boundary", 0.0),               # runs before the key: none
         "held": s["initial"].get("inner_boundary_held", 0),
+        "outer_boundary": scene_value(s, "sph.outer_boundary", 0.0),               # runs before the key: none
+        "held_outer": s["initial"].get("outer_boundary_held", 0),
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
         "cullen_dehnen": scene_value(s, "sph.cullen_dehnen", False),                # runs before the key: off
@@ -215,7 +217,7 @@ def at(row, key, t):
 
 
 def table(rows):
-    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | inner boundary w (held) | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
+    lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | boundary rings w inner, outer (held) | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
              "abs(dE/E) at t_end | accreted / lost mass | mass bookkeeping error |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -226,7 +228,8 @@ def table(rows):
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
-        ib = "-" if not r["inner_boundary"] else f"{r['inner_boundary']:g} ({r['held']})"
+        ring = lambda w, held: "-" if not w else f"{w:g} ({held})"
+        ib = f"{ring(r['inner_boundary'], r['held'])}, {ring(r['outer_boundary'], r['held_outer'])}"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
                      f"{ib} | "
                      f"{r['alpha']:g}, {'Cullen-Dehnen' if r['cullen_dehnen'] else 'Balsara' if r['balsara'] else 'none'}{', integral gradients' if r['integral_gradients'] else ''} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "

@@ -12,7 +12,7 @@ diskgrav_library(diskgrav_sph sph
   src/hydro.cpp
   src/gravity_coupling.cpp
   src/integrator.cpp
-  src/inner_boundary.cpp
+  src/boundary_rings.cpp
   src/phase_timers.cpp
   src/scene.cpp
   src/initial_conditions.cpp

@@ -20,7 +20,7 @@
 #include "diskgrav/error.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/provenance.hpp"
-#include "diskgrav/sph/inner_boundary.hpp"
+#include "diskgrav/sph/boundary_rings.hpp"
 
 namespace diskgrav::sph {
 
@@ -160,7 +160,7 @@ void Simulation::initialise() {
   if (smooth) smooth->apply(p);
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
-  // The inner boundary holds the particles at their radii from here on (the final force pass is theirs).
+  // The boundary rings hold their particles at their radii from here on (the final force pass is theirs).
   const double hold_radius = scene_.accretion_radius + scene_.inner_boundary;
   const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, hold_radius) : 0;
   const std::int64_t held_outer =

@@ -13,7 +13,7 @@
 #include <numbers>
 
 #include "diskgrav/sph/initial_conditions.hpp"
-#include "diskgrav/sph/inner_boundary.hpp"
+#include "diskgrav/sph/boundary_rings.hpp"
 #include "diskgrav/sph/simulation.hpp"
 
 using namespace diskgrav::sph;

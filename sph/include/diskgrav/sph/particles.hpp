@@ -22,7 +22,7 @@ struct Particles {
   // The Cullen-Dehnen switch (sph.cullen_dehnen): each particle's viscosity coefficient and its
   // div v of the previous force pass (for d(div v)/dt). Zero and unused with the Balsara switch.
   std::vector<double> alpha, divv_old;
-  // The inner boundary (inner_boundary.hpp): the radius a held particle is held at (0: not held).
+  // The boundary rings (boundary_rings.hpp): the radius a held particle is held at (0: not held).
   std::vector<double> held_r;
 
   std::size_t size() const { return x.size(); }

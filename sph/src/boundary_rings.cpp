@@ -1,5 +1,5 @@
-// The inner boundary: particles constrained to circles, free to turn.
-#include "diskgrav/sph/inner_boundary.hpp"
+// The boundary rings: particles constrained to circles, free to turn.
+#include "diskgrav/sph/boundary_rings.hpp"
 
 #include <cmath>
 
