@@ -649,7 +649,7 @@ void CylindricalSolver::set_boundary_values() {
   if (options_.exact_boundary) {
     fill_boundary(domain_, options_.exact_boundary, side_.span(), top_.span());
   } else {
-    multipole_->compute(grid(), sigma_.span());
+    multipole_->compute(domain_, sigma_.span());
     multipole_->evaluate_boundary(domain_, side_.span(), top_.span());
   }
   side_forward_.execute();

@@ -1,4 +1,4 @@
-// Multipole expansion of a thin disk's mass about its centre of mass and its values on the cylinder's
+// Multipole expansion of a thin disk's mass about its centre of mass (or the axis) and its values on the cylinder's
 // side and top faces (PAPER.md 2.1: MacCullagh's formula at order 2).
 #include "diskgrav/multipole_boundary.hpp"
 
@@ -58,8 +58,22 @@ MultipoleExpansion::MultipoleExpansion(int order) : order_(order) {
 }
 
 void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const double> sigma) {
+  accumulate(g, sigma, centre_of_mass(g, sigma));
+}
+
+void MultipoleExpansion::compute(const CylinderDomain& d, std::span<const double> sigma) {
+  compute(d.plane, sigma);
+  // A disk that has drifted off the axis (the SPH code has no indirect term, so its momentum is not
+  // conserved) can bring the sphere about its centre of mass, which holds all the mass, out to the
+  // side face while all the mass is still inside R: then expand about the axis, where that sphere
+  // stays inside as long as the outermost ring is empty. The dipole no longer vanishes there and the
+  // order-L series keeps it.
+  if (mass_ > 0 && !(nearest_boundary_point(d, centre_) > mass_radius_) && (centre_.x != 0 || centre_.y != 0))
+    accumulate(d.plane, sigma, Vec2{});
+}
+
+Vec2 MultipoleExpansion::centre_of_mass(const CylindricalGrid& g, std::span<const double> sigma) {
   const int nr = g.nr, nphi = g.nphi;
-  // Centre of mass of the cell masses.
   double mass = 0, mx = 0, my = 0;
   for (int k = 0; k < nphi; ++k) {
     const double c = std::cos(g.phic(k)), s = std::sin(g.phic(k));
@@ -71,7 +85,24 @@ void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const doubl
     }
   }
   mass_ = mass;
-  centre_ = mass > 0 ? Vec2{mx / mass, my / mass} : Vec2{};
+  return mass > 0 ? Vec2{mx / mass, my / mass} : Vec2{};
+}
+
+double MultipoleExpansion::nearest_boundary_point(const CylinderDomain& d, Vec2 c) {
+  const CylindricalGrid& g = d.plane;
+  double nearest = INFINITY;
+  for (int k = 0; k < g.nphi; ++k) {
+    const double cs = std::cos(g.phic(k)), sn = std::sin(g.phic(k));
+    for (int j = 0; j < d.nz; ++j) nearest = std::min(nearest, std::hypot(g.radius() * cs - c.x, g.radius() * sn - c.y, d.zc(j)));
+    for (int i = 0; i < g.nr; ++i) nearest = std::min(nearest, std::hypot(g.rc(i) * cs - c.x, g.rc(i) * sn - c.y, d.zmax()));
+  }
+  return nearest;
+}
+
+void MultipoleExpansion::accumulate(const CylindricalGrid& g, std::span<const double> sigma, Vec2 centre) {
+  const int nr = g.nr, nphi = g.nphi;
+  const double mass = mass_;
+  centre_ = centre;
   std::fill(re_.begin(), re_.end(), 0.0);
   std::fill(im_.begin(), im_.end(), 0.0);
   mass_radius_ = 0;
@@ -87,7 +118,7 @@ void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const doubl
         imin = std::min(imin, i);
         imax = i;
       }
-      // B_lm += q |w|^(l-m) w^m, w the cell centre about the centre of mass (l - m even).
+      // B_lm += q |w|^(l-m) w^m, w the cell centre about the expansion centre (l - m even).
       const double wx = g.rc(i) * c - centre_.x, wy = g.rc(i) * s - centre_.y, w2 = wx * wx + wy * wy;
       double pr = q, pi = 0;  // q w^m
       for (int m = 0; m <= order_; ++m) {
@@ -106,7 +137,7 @@ void MultipoleExpansion::compute(const CylindricalGrid& g, std::span<const doubl
     if (imax < 0) continue;
     outer_ring_mass_ = outer_ring_mass_ || imax == nr - 1;
     // Farthest point of the sector column's massive part [imin hr, (imax + 1) hr] x [phi_k +- hphi/2]
-    // from the centre of mass: |p - c|^2 = r^2 + cr^2 - 2 r cr cos(phi - cphi) is convex in r, so its
+    // from the expansion centre c: |p - c|^2 = r^2 + cr^2 - 2 r cr cos(phi - cphi) is convex in r, so its
     // maximum sits at an end of the radial range and at the angle nearest to cphi + pi.
     const double pa = g.phic(k) - 0.5 * g.hphi(), pb = g.phic(k) + 0.5 * g.hphi();
     const double opposite = std::remainder(cphi + std::numbers::pi - g.phic(k), 2 * std::numbers::pi);
@@ -146,15 +177,10 @@ void MultipoleExpansion::evaluate_boundary(const CylinderDomain& d, std::span<do
   if (outer_ring_mass_)
     throw SolveError("the density reaches the outermost ring (r > " + std::to_string((d.plane.nr - 1) * d.plane.hr) +
                      "): the multipole boundary needs the outer ring empty; enlarge the cylinder");
-  double nearest = INFINITY;
   fill_boundary(
-      d,
-      [&](double r, double phi, double z) {
-        const double x = r * std::cos(phi), y = r * std::sin(phi);
-        nearest = std::min(nearest, std::hypot(x - centre_.x, y - centre_.y, z));
-        return potential(x, y, z);
-      },
-      side, top);
+      d, [&](double r, double phi, double z) { return potential(r * std::cos(phi), r * std::sin(phi), z); }, side,
+      top);
+  const double nearest = nearest_boundary_point(d, centre_);
   if (mass_ > 0 && !(nearest > mass_radius_))
     throw SolveError("the multipole boundary is invalid: mass reaches " + std::to_string(mass_radius_) +
                      " from the centre of mass, a boundary point lies at " + std::to_string(nearest));

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <string>
@@ -450,6 +451,52 @@ TEST(MultipoleBoundary, HigherOrdersConvergeToTheDirectSum) {
   EXPECT_LT(previous, 1e-5);
 }
 
+// A disk drifted off the axis (rings i < 10 of 16 filled, a clump in one sector of ring 8 that moves
+// the centre of mass about 0.1 off the axis, and a light ring 13 out to r = 0.875, as stray particles
+// near the removal radius): the sphere about the centre of mass that holds all the mass reaches the side
+// face, so the expansion about it is refused, while all the mass lies inside R. compute(domain, ...)
+// expands about the axis instead; that series converges to the direct sum too.
+TEST(MultipoleBoundary, DriftedDiskIsExpandedAboutTheAxis) {
+  const CylinderDomain d{{16, 24, 1.0 / 16}, 16, 1.0 / 16};
+  const CylindricalGrid& g = d.plane;
+  auto sigma = random_density(g, 10, 8);
+  sigma[8] += 20.0;  // k = 0, i = 8
+  for (int k = 0; k < g.nphi; ++k) sigma[static_cast<std::size_t>(k) * g.nr + 13] = 0.01 * (1 + k % 3);
+  std::vector<double> side(static_cast<std::size_t>(g.nphi) * d.nz), top(g.cells());
+  MultipoleExpansion about_mass(2);
+  about_mass.compute(g, sigma);
+  ASSERT_GT(std::hypot(about_mass.centre().x, about_mass.centre().y), 1.0 / 16);
+  EXPECT_THROW(about_mass.evaluate_boundary(d, side, top), SolveError);
+  double previous = INFINITY;
+  for (int order : {2, 4, 8, 16}) {
+    MultipoleExpansion e(order);
+    e.compute(d, sigma);
+    EXPECT_EQ(e.centre().x, 0.0);
+    EXPECT_EQ(e.centre().y, 0.0);
+    EXPECT_LT(e.mass_radius(), g.radius());
+    ASSERT_NO_THROW(e.evaluate_boundary(d, side, top));
+    double err = 0, scale = 0;
+    for (int k = 0; k < g.nphi; ++k)
+      for (int j = 0; j < d.nz; ++j) {
+        const double exact = direct_boundary(g, sigma, g.radius(), g.phic(k), d.zc(j));
+        err = std::max(err, std::abs(side[static_cast<std::size_t>(k) * d.nz + j] - exact));
+        scale = std::max(scale, std::abs(exact));
+      }
+    std::printf("order %d about the axis: side-face error %.2e of max |Phi|\n", order, err / scale);
+    EXPECT_LT(err / scale, previous) << "order " << order;
+    previous = err / scale;
+  }
+  EXPECT_LT(previous, 1e-3);
+  // A disk on the axis keeps its centre of mass: the same call changes nothing there.
+  const auto centred = random_density(g, 10, 6);
+  MultipoleExpansion a(2), b(2);
+  a.compute(g, centred);
+  b.compute(d, centred);
+  EXPECT_EQ(a.centre().x, b.centre().x);
+  EXPECT_EQ(a.centre().y, b.centre().y);
+  EXPECT_EQ(a.potential(1.0, 0.3, 0.2), b.potential(1.0, 0.3, 0.2));
+}
+
 TEST(CylindricalSolver, HigherMultipoleOrderIsMoreAccurate) {
   // A tight cylinder (1.25 disk radii), where the order-2 boundary error dominates.
   const auto disk = make_disk("clumps");
@@ -488,11 +535,14 @@ TEST(CylindricalSolver, MassReachingTheOuterRingIsRefused) {
   } catch (const SolveError& e) {
     EXPECT_NE(std::string(e.what()).find("outermost ring"), std::string::npos) << e.what();
   }
-  // An off-centre mass whose centre of mass is far from the axis: farther than the nearest boundary.
+  // An off-centre mass inside R whose centre of mass is far from the axis (the sphere about it that
+  // holds the mass crosses the side face) is not refused: the boundary is expanded about the axis
+  // (MultipoleBoundary.DriftedDiskIsExpandedAboutTheAxis).
   std::vector<double> lopsided(g.cells(), 0.0);
   for (int k = 0; k < 3; ++k) lopsided[k * g.nr + 13] = 1.0;
   solver.load_grid(lopsided);
-  EXPECT_THROW(solver.solve(), SolveError);
+  ASSERT_NO_THROW(solver.solve());
+  for (const double v : solver.phi()) ASSERT_TRUE(std::isfinite(v) && v < 0);
 }
 
 // ---- Cloud in cell ----

@@ -288,7 +288,7 @@ double direct_sum_at(const CylindricalGrid& g, std::span<const double> sigma, do
 double boundary_value_error(const CylinderDomain& d, std::span<const double> sigma, int order,
                             const DirectSumBoundary& exact) {
   MultipoleExpansion e(order);
-  e.compute(d.plane, sigma);
+  e.compute(d, sigma);
   std::vector<double> side(exact.side().size()), top(exact.top().size());
   e.evaluate_boundary(d, side, top);
   double dmax = 0, vmax = 0;

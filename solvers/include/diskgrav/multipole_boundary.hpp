@@ -38,7 +38,8 @@ void fill_boundary(const CylinderDomain& d, Value&& value, std::span<double> sid
 // the addition theorem for masses q_n in the plane z = 0 at w_n = x_n + i y_n about the centre of mass,
 // with moments B_lm = sum_n q_n |w_n|^(l-m) w_n^m (eps_0 = 1, eps_m = 2; terms with l + m odd vanish in
 // the plane). The dipole vanishes about the centre of mass, so order 2 equals MacCullagh's formula
-// Phi = -M/rho - (Ix + Iy + Iz - 3 I0) / (2 rho^3).
+// Phi = -M/rho - (Ix + Iy + Iz - 3 I0) / (2 rho^3). About the axis (the fallback of compute(d, sigma))
+// the same series holds with w_n about the axis and keeps the dipole.
 class MultipoleExpansion {
  public:
   static constexpr int max_order = 32;
@@ -46,27 +47,34 @@ class MultipoleExpansion {
   // Allocates the coefficient tables. Throws InputError for an order outside 0 .. max_order.
   explicit MultipoleExpansion(int order);
 
-  // Moments of the cell masses sigma_c * area_c placed at the cell centres (sigma laid out a[k*nr + i]).
-  // Allocates nothing.
+  // Moments of the cell masses sigma_c * area_c placed at the cell centres (sigma laid out a[k*nr + i])
+  // about their centre of mass. Allocates nothing.
   void compute(const CylindricalGrid& g, std::span<const double> sigma);
+  // The same, but about the axis where the sphere about the centre of mass that holds all the mass
+  // would reach a point of d's boundary (a disk drifted off the axis; the solver calls this one).
+  void compute(const CylinderDomain& d, std::span<const double> sigma);
 
   // The expansion at the point (x, y, z), in the grid's Cartesian coordinates.
   double potential(double x, double y, double z) const;
 
   // Fills the side and top values (layouts of fill_boundary). Throws SolveError where the expansion is
   // not valid: mass in the outermost ring (nothing separates it from the side face), or a boundary
-  // point not farther from the centre of mass than all the mass. Cells holding less than 1e-15 of the
+  // point not farther from the expansion centre than all the mass. Cells holding less than 1e-15 of the
   // mass, whose potential is below round-off, do not count.
   void evaluate_boundary(const CylinderDomain& d, std::span<double> side, std::span<double> top) const;
 
   int order() const { return order_; }
   double mass() const { return mass_; }
+  // The expansion centre: the centre of mass, or the axis (0, 0).
   Vec2 centre() const { return centre_; }
-  // Largest distance from the centre of mass of any point of a cell that holds more than 1e-15 of the mass.
+  // Largest distance from the expansion centre of any point of a cell that holds more than 1e-15 of the mass.
   double mass_radius() const { return mass_radius_; }
 
  private:
   std::size_t index(int l, int m) const { return static_cast<std::size_t>(l) * (order_ + 1) + m; }
+  Vec2 centre_of_mass(const CylindricalGrid& g, std::span<const double> sigma);  // sets mass_
+  void accumulate(const CylindricalGrid& g, std::span<const double> sigma, Vec2 centre);
+  static double nearest_boundary_point(const CylinderDomain& d, Vec2 c);
 
   int order_;
   std::vector<double> coeff_;    // eps_m (l-m)!/(l+m)! P_l^m(0), zero for l + m odd
