@@ -314,7 +314,9 @@ def run_labels(rows):
 def chart(out, rows):
     """sigma(r) at t = 0 and later, the profile change against time, where sigma has fallen by 5 %
     (each bin up to r = 1.2 at the first time it has) and the drift of L and E."""
-    fig, ax = plt.subplots(1, 4, figsize=(19, 4.4))
+    legend_rows = -(-len(rows) // 3)  # the legend goes below the panels, three runs a line
+    height = 4.4 + 0.17 * legend_rows
+    fig, ax = plt.subplots(1, 4, figsize=(19, height))
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
     styles = itertools.cycle(("-", "--", "-.", ":"))
@@ -337,11 +339,11 @@ def chart(out, rows):
     ax[2].set(xlabel="first time the bin's sigma fell by 5 %", ylabel="bin (inner edge), r <= 1.2",
               title="where sigma has fallen by 5 %")
     ax[3].set(xlabel="t", title="|dL/L| and |dE/E| (faint), removed amounts included")
-    ax[1].legend(fontsize=6)
+    fig.legend(loc="lower center", ncol=3, fontsize=7, frameon=False)
     ns = sorted({r["particles"] for r in rows})
     disks = ", ".join(sorted({f"M_disk = {r['disk_mass']:g}, T0 = {r['T0']:g}" for r in rows}))
     fig.suptitle(f"hot disk ({disks}; no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, (0.17 * legend_rows + 0.1) / height, 1, 1))
     fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
     plt.close(fig)
 
