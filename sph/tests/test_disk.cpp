@@ -238,6 +238,31 @@ TEST(BoundaryRings, InnerRingHoldsTheHotDiskOutsideIt) {
   std::filesystem::remove_all(dir);
 }
 
+// The outer ring holds the rim: the same hot disk (inner ring w = 0.3) to t = 8. Without the outer ring
+// the free rim spreads and the particle mass beyond r = 2 grows; with the particles placed beyond
+// r = 1.8 held (sph.outer_boundary = 0.2) it does not (results/sph/hot-disk/README.md, "The outer ring").
+TEST(BoundaryRings, OuterRingKeepsTheRimInside) {
+  auto mass_beyond_2 = [](const Particles& p) {
+    double m = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::hypot(p.x[i], p.y[i]) > 2) m += p.m[i];
+    return m;
+  };
+  double grown[2] = {0, 0};
+  for (int ring = 0; ring < 2; ++ring) {
+    Simulation sim(load_scene(hot_disk, {"sph.inner_boundary=0.3", ring ? "sph.outer_boundary=0.2" : "sph.outer_boundary=0",
+                                         "disk.temperature_exponent=2", "run.ignore_drift=true"}));
+    sim.initialise();
+    const double m0 = mass_beyond_2(sim.particles());
+    while (sim.state().time < 8 - 1e-9) sim.step(8.0);
+    grown[ring] = mass_beyond_2(sim.particles()) - m0;
+  }
+  std::printf("hot disk to t = 8: particle mass beyond r = 2 grew by %.2e without the outer ring, %.2e with it\n",
+              grown[0], grown[1]);
+  EXPECT_GT(grown[0], 1e-3);
+  EXPECT_LT(grown[1], 1e-4);
+}
+
 TEST(InitialConditions, RimClampAffectsOnlyAThinLayer) {
   Simulation sim(load_scene(hot_disk, {"particles=3000", "disk.temperature=0.01"}));
   sim.initialise();
