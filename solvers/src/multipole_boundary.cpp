@@ -89,12 +89,17 @@ Vec2 MultipoleExpansion::centre_of_mass(const CylindricalGrid& g, std::span<cons
 }
 
 double MultipoleExpansion::nearest_boundary_point(const CylinderDomain& d, Vec2 c) {
+  // Exact over the points fill_boundary visits, in O(nphi): on each side column the lowest point
+  // (z_0) is the nearest; on each top ray the distance is convex in r, smallest at the point r_i
+  // nearest to the foot of c on the ray (its neighbours checked against rounding).
   const CylindricalGrid& g = d.plane;
   double nearest = INFINITY;
   for (int k = 0; k < g.nphi; ++k) {
     const double cs = std::cos(g.phic(k)), sn = std::sin(g.phic(k));
-    for (int j = 0; j < d.nz; ++j) nearest = std::min(nearest, std::hypot(g.radius() * cs - c.x, g.radius() * sn - c.y, d.zc(j)));
-    for (int i = 0; i < g.nr; ++i) nearest = std::min(nearest, std::hypot(g.rc(i) * cs - c.x, g.rc(i) * sn - c.y, d.zmax()));
+    nearest = std::min(nearest, std::hypot(g.radius() * cs - c.x, g.radius() * sn - c.y, d.zc(0)));
+    const int foot = std::clamp(static_cast<int>(std::floor((c.x * cs + c.y * sn) / g.hr)), 0, g.nr - 1);
+    for (int i = std::max(0, foot - 1); i <= std::min(g.nr - 1, foot + 1); ++i)
+      nearest = std::min(nearest, std::hypot(g.rc(i) * cs - c.x, g.rc(i) * sn - c.y, d.zmax()));
   }
   return nearest;
 }
