@@ -216,6 +216,11 @@ def at(row, key, t):
     return row[key]["inner"][k] if key == "profile_change" else row[key][k]
 
 
+def ring_cell(w, held):
+    """A boundary ring's table cell: its width w and the particles it holds, or - for none."""
+    return "-" if not w else f"{w:g} ({held})"
+
+
 def table(rows):
     lines = ["| grid | h | M_disk, T0 | T ~ sigma^q, q | inner taper w | boundary rings w inner, outer (held) | alpha, switch | M_c, eta, dt_max | particles | start | t_end | steps | Q(0.5, 1.0, 1.5) at t = 0 | max abs(d sigma/sigma), [0.5, 1.6], "
              "at t = 2 / 4 / 8 / 16 / 24 / 32 | the same over [0.3, 1.8] at t_end | within 5 %? | abs(dL/L) at t_end | "
@@ -228,8 +233,7 @@ def table(rows):
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
-        ring = lambda w, held: "-" if not w else f"{w:g} ({held})"
-        ib = f"{ring(r['inner_boundary'], r['held'])}, {ring(r['outer_boundary'], r['held_outer'])}"
+        ib = f"{ring_cell(r['inner_boundary'], r['held'])}, {ring_cell(r['outer_boundary'], r['held_outer'])}"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
                      f"{ib} | "
                      f"{r['alpha']:g}, {'Cullen-Dehnen' if r['cullen_dehnen'] else 'Balsara' if r['balsara'] else 'none'}{', integral gradients' if r['integral_gradients'] else ''} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "

@@ -188,7 +188,7 @@ void MultipoleExpansion::evaluate_boundary(const CylinderDomain& d, std::span<do
   const double nearest = nearest_boundary_point(d, centre_);
   if (mass_ > 0 && !(nearest > mass_radius_))
     throw SolveError("the multipole boundary is invalid: mass reaches " + std::to_string(mass_radius_) +
-                     " from the centre of mass, a boundary point lies at " + std::to_string(nearest));
+                     " from the expansion centre, a boundary point lies at " + std::to_string(nearest));
 }
 
 }  // namespace diskgrav

@@ -161,8 +161,8 @@ void Simulation::initialise() {
   const Wave wave = Wave::from(scene_);
   if (wave.amplitude > 0) impose_wave(p, wave);
   // The boundary rings hold their particles at their radii from here on (the final force pass is theirs).
-  const double hold_radius = scene_.accretion_radius + scene_.inner_boundary;
-  const std::int64_t held = scene_.inner_boundary > 0 ? hold_inside(p, hold_radius) : 0;
+  const std::int64_t held =
+      scene_.inner_boundary > 0 ? hold_inside(p, scene_.accretion_radius + scene_.inner_boundary) : 0;
   const std::int64_t held_outer =
       scene_.outer_boundary > 0 ? hold_outside(p, scene_.disk_radius - scene_.outer_boundary) : 0;
   compute_forces();
