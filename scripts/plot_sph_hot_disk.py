@@ -170,6 +170,7 @@ def analyse(d):
         "held": s["initial"].get("inner_boundary_held", 0),
         "outer_boundary": scene_value(s, "sph.outer_boundary", 0.0),               # runs before the key: none
         "held_outer": s["initial"].get("outer_boundary_held", 0),
+        "boundary_spin": scene_value(s, "sph.boundary_spin", "free"),                # runs before the key: free
         "alpha": scene_value(s, "sph.alpha"),
         "balsara": scene_value(s, "sph.balsara"),
         "cullen_dehnen": scene_value(s, "sph.cullen_dehnen", False),                # runs before the key: off
@@ -234,6 +235,8 @@ def table(rows):
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
         ib = f"{ring_cell(r['inner_boundary'], r['held'])}, {ring_cell(r['outer_boundary'], r['held_outer'])}"
+        if r["boundary_spin"] != "free":
+            ib += f", {r['boundary_spin']} spin"
         lines.append(f"| {r['solver']} | {'-' if r['h'] is None else r['h']} | {r['disk_mass']:g}, {r['T0']:g} | {r['temperature_exponent']:g} | {r['inner_taper']:g} | "
                      f"{ib} | "
                      f"{r['alpha']:g}, {'Cullen-Dehnen' if r['cullen_dehnen'] else 'Balsara' if r['balsara'] else 'none'}{', integral gradients' if r['integral_gradients'] else ''} | {r['central_mass']:g}, {r['eta']:g}, {r['dt_max']:g} | {r['particles']} | "

@@ -46,16 +46,21 @@ void return_held_to_circles(Particles& p) {
   }
 }
 
-void drop_radial_forces_of_held(Particles& p) {
+BoundaryLoad take_constraint_forces(Particles& p, bool fixed_spin) {
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+  double torque = 0, power = 0;
+#pragma omp parallel for schedule(static) reduction(+ : torque, power)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_held(p, i)) continue;
     const double r = std::hypot(p.x[i], p.y[i]), c = p.x[i] / r, s = p.y[i] / r;
-    const double tangential = -s * p.ax[i] + c * p.ay[i];
-    p.ax[i] = -s * tangential;
-    p.ay[i] = c * tangential;
+    const double kept = fixed_spin ? 0.0 : -s * p.ax[i] + c * p.ay[i];
+    const double dx = p.ax[i] + s * kept, dy = p.ay[i] - c * kept;  // the removed acceleration
+    torque += p.m[i] * (p.x[i] * dy - p.y[i] * dx);
+    power += p.m[i] * (p.vx[i] * dx + p.vy[i] * dy);
+    p.ax[i] = -s * kept;
+    p.ay[i] = c * kept;
   }
+  return {torque, power};
 }
 
 }  // namespace diskgrav::sph

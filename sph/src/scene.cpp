@@ -179,6 +179,7 @@ Scene extract(const toml::table& t) {
   s.accretion_radius = r.num("sph.accretion_radius");
   s.inner_boundary = r.num("sph.inner_boundary");
   s.outer_boundary = r.num("sph.outer_boundary");
+  s.boundary_spin = r.str("sph.boundary_spin");
   s.solver = r.str("gravity.solver");
   s.threads = r.integer("gravity.threads");
   s.planner = r.str("gravity.planner");
@@ -252,6 +253,8 @@ Scene extract(const toml::table& t) {
   require(s.accretion_radius + s.inner_boundary < s.disk_radius - s.outer_boundary,
           fmt::format("scene: sph.outer_boundary = {} reaches the inner boundary or the accretion radius (disk radius {})",
                       s.outer_boundary, s.disk_radius));
+  require(s.boundary_spin == "free" || s.boundary_spin == "fixed",
+          fmt::format("scene: sph.boundary_spin = '{}' (known: free, fixed)", s.boundary_spin));
   require(s.solver == "cartesian" || s.solver == "cylindrical" || s.solver == "none",
           fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", s.solver));
   require(s.threads >= 0, "scene: gravity.threads must not be negative");

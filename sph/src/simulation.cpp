@@ -122,7 +122,9 @@ void Simulation::compute_forces(double dt) {
   last_iterations_ = r ? r->iterations : 0;
   last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
-  drop_radial_forces_of_held(particles_);
+  const BoundaryLoad load = take_constraint_forces(particles_, scene_.boundary_spin == "fixed");
+  state_.boundary_torque = load.torque;
+  state_.boundary_power = load.power;
 }
 
 void Simulation::remove_particles() {
@@ -169,7 +171,10 @@ void Simulation::initialise() {
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
   const std::int64_t clamped_count = state_.rim_clamped_count;
+  const BoundaryLoad load{state_.boundary_torque, state_.boundary_power};
   state_ = RunState{};
+  state_.boundary_torque = load.torque;
+  state_.boundary_power = load.power;
   state_.rim_clamped_mass = clamped;
   state_.rim_clamped_count = clamped_count;
   state_.mass_not_placed = placed.mass_not_placed;
@@ -259,8 +264,16 @@ double Simulation::step(double limit) {
   auto t = PhaseClock::now();
   const double nested = timers_.total();
   const double dt = std::min(next_time_step(particles_, criteria_), limit);
+  // The boundary's tally in the kicks' own pattern: each force pass's load stands for the half kicks on
+  // either side of it, as it would have acted on the held particles.
+  auto tally_boundary = [&] {
+    state_.boundary_lz += 0.5 * dt * state_.boundary_torque;
+    state_.boundary_energy += 0.5 * dt * state_.boundary_power;
+  };
+  tally_boundary();
   leapfrog_.step(particles_, dt, [&] { remove_particles(); return_held_to_circles(particles_); },
                  [&] { compute_forces(dt); });
+  tally_boundary();
   state_.time += dt;
   ++state_.step;
   // The time step, kicks and drift: the step's time less the phases timed inside it.
@@ -272,13 +285,13 @@ double Simulation::step(double limit) {
 
 double Simulation::drift_energy() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double e = b.energy() + state_.accreted.energy + state_.lost.energy;
+  const double e = b.energy() + state_.accreted.energy + state_.lost.energy + state_.boundary_energy;
   return std::abs(e - state_.energy0) / std::abs(state_.energy0);
 }
 
 double Simulation::drift_lz() const {
   const Budget b = particle_budget(particles_, hydro_);
-  const double l = b.lz + state_.accreted.lz + state_.lost.lz;
+  const double l = b.lz + state_.accreted.lz + state_.lost.lz + state_.boundary_lz;
   return state_.lz0 != 0 ? std::abs(l - state_.lz0) / std::abs(state_.lz0) : 0.0;
 }
 
@@ -294,6 +307,7 @@ void Simulation::write_output(const std::filesystem::path& out, const std::strin
                     {"iterations_total", state_.gravity_iterations},
                     {"iterations_per_step", state_.step ? double(state_.gravity_iterations) / state_.step : 0.0}};
   rec["drift"] = {{"energy", drift_energy()}, {"angular_momentum", drift_lz()}};
+  rec["boundary"] = {{"lz", state_.boundary_lz}, {"energy", state_.boundary_energy}};  // fixed spin's take
   // Growth rate of each ring amplitude since the previous output, ln(A / A_prev) / (t - t_prev).
   nlohmann::json& records = series_["records"];
   std::vector<nlohmann::json> rates;

@@ -29,6 +29,11 @@ constexpr StateField state_fields[] = {{"time", &RunState::time},
                                        {"lz0", &RunState::lz0},
                                        {"rim_clamped_mass", &RunState::rim_clamped_mass},
                                        {"mass_not_placed", &RunState::mass_not_placed}};
+// Written since the fixed-spin rings; absent (zero) in older snapshots.
+constexpr StateField boundary_fields[] = {{"boundary_lz", &RunState::boundary_lz},
+                                          {"boundary_energy", &RunState::boundary_energy},
+                                          {"boundary_torque", &RunState::boundary_torque},
+                                          {"boundary_power", &RunState::boundary_power}};
 struct CountField {
   const char* name;
   std::int64_t RunState::*member;
@@ -50,6 +55,7 @@ void write_snapshot(const std::filesystem::path& path, const Snapshot& s, int th
     f.write("id", p.id, shape);
     if (!s.warm_state.empty()) f.write("gravity_warm_state", s.warm_state, {s.warm_state.size()});
     for (const StateField& sf : state_fields) f.attribute(sf.name, s.state.*sf.member);
+    for (const StateField& sf : boundary_fields) f.attribute(sf.name, s.state.*sf.member);
     for (const CountField& cf : count_fields) f.attribute(cf.name, s.state.*cf.member);
     for (auto [prefix, t] : {std::pair{"accreted", &s.state.accreted}, {"lost", &s.state.lost}}) {
       for (const TallyField& tf : tally_fields) f.attribute(fmt::format("{}_{}", prefix, tf.name), t->*tf.member);
@@ -87,6 +93,8 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   p.id.assign(id.begin(), id.end());
   if (f.has_dataset("gravity_warm_state")) s.warm_state = f.read_1d("gravity_warm_state");
   for (const StateField& sf : state_fields) s.state.*sf.member = f.read_double(sf.name);
+  for (const StateField& sf : boundary_fields)
+    if (f.has_attribute(sf.name)) s.state.*sf.member = f.read_double(sf.name);
   for (const CountField& cf : count_fields) s.state.*cf.member = f.read_int(cf.name);
   for (auto [prefix, t] : {std::pair{"accreted", &s.state.accreted}, {"lost", &s.state.lost}}) {
     for (const TallyField& tf : tally_fields) t->*tf.member = f.read_double(fmt::format("{}_{}", prefix, tf.name));

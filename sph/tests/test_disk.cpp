@@ -108,6 +108,8 @@ void restart_is_exact(const std::vector<std::string>& extra, const std::string& 
   EXPECT_EQ(x.particles.id, y.particles.id);
   EXPECT_EQ(x.warm_state, y.warm_state);
   EXPECT_EQ(x.state.gravity_iterations, y.state.gravity_iterations);
+  EXPECT_EQ(x.state.boundary_lz, y.state.boundary_lz);
+  EXPECT_EQ(x.state.boundary_energy, y.state.boundary_energy);
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
 }
@@ -153,6 +155,11 @@ TEST(Restart, CylindricalWarmStartContinuesBitForBit) {
 // The held radii are a per-particle snapshot field.
 TEST(Restart, BoundaryRingsContinueBitForBit) {
   restart_is_exact({"sph.inner_boundary=0.15", "sph.outer_boundary=0.2"}, "boundary_rings");
+}
+
+// The fixed spin's tally and the last force pass's load are in the snapshot's state.
+TEST(Restart, FixedSpinRingsContinueBitForBit) {
+  restart_is_exact({"sph.inner_boundary=0.15", "sph.outer_boundary=0.2", "sph.boundary_spin=fixed"}, "fixed_spin");
 }
 
 // Held particles (sph.inner_boundary = 0.15 and sph.outer_boundary = 0.2: those placed inside r = 0.25
@@ -219,6 +226,43 @@ TEST(BoundaryRings, ConservesAngularMomentum) {
   std::printf("t = 1: the held rings' L changed by %.2e L0; |dL/L| of the whole %.2e\n", traded, drift);
   EXPECT_GT(traded, 1e-6);
   EXPECT_LT(drift, 1e-12);
+}
+
+// sph.boundary_spin = "fixed": each held particle keeps its initial angular momentum, so its angular
+// velocity, and the constraint takes the torque of the forces on it. Without self-gravity every other
+// force is central, so the particles' L plus the boundary's tally is conserved to rounding, while the
+// tally itself is far from zero (the disk next to the rings is torqued by them). The energy tally
+// closes the energy budget to the SPH's own error: without it the drift would be several times larger.
+TEST(BoundaryRings, FixedSpinKeepsTheRotationAndTalliesTheTorque) {
+  Simulation sim(load_scene(hot_disk, {"particles=1500", "sph.inner_boundary=0.15", "sph.outer_boundary=0.2",
+                                       "sph.boundary_spin=fixed", "disk.temperature_exponent=2",
+                                       "gravity.solver=none", "disk.central_mass=1.0"}));
+  sim.initialise();
+  const Particles p0 = sim.particles();
+  const Budget b0 = particle_budget(p0, sim.hydro());
+  while (sim.state().time < 1.0) sim.step(1.0 - sim.state().time);
+  const Particles& p = sim.particles();
+  const RunState& s = sim.state();
+  double spin = 0;
+  for (std::size_t i = 0, j = 0; i < p.size(); ++i) {
+    while (p0.id[j] != p.id[i]) ++j;  // removal keeps the order
+    if (!is_held(p, i)) continue;
+    const double l = p.x[i] * p.vy[i] - p.y[i] * p.vx[i], l0 = p0.x[j] * p0.vy[j] - p0.y[j] * p0.vx[j];
+    spin = std::max(spin, std::abs(l - l0) / l0);
+    EXPECT_NEAR(std::hypot(p.x[i], p.y[i]), std::hypot(p0.x[j], p0.y[j]), 1e-14);
+  }
+  const Budget b = particle_budget(p, sim.hydro());
+  const double l = b.lz + s.accreted.lz + s.lost.lz;
+  const double taken = std::abs(s.boundary_lz) / std::abs(b0.lz), drift = std::abs(l + s.boundary_lz - b0.lz) / std::abs(b0.lz);
+  const double e = b.energy() + s.accreted.energy + s.lost.energy;
+  const double de = std::abs(e + s.boundary_energy - b0.energy()) / std::abs(b0.energy());
+  const double de_untallied = std::abs(e - b0.energy()) / std::abs(b0.energy());
+  std::printf("t = 1: a held particle's L changed by at most %.2e; the boundary took %.2e L0; |dL/L| with the "
+              "tally %.2e; |dE/E| with the tally %.2e, without %.2e\n", spin, taken, drift, de, de_untallied);
+  EXPECT_LT(spin, 1e-13);
+  EXPECT_GT(taken, 1e-6);
+  EXPECT_LT(drift, 1e-12);
+  EXPECT_LT(de, de_untallied / 3);
 }
 
 // The hot disk of the study (4000 particles, T ~ sigma^2, the CTest grid) to t = 8, about half an orbit

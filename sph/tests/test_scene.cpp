@@ -77,6 +77,7 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([] { load_scene("", {"sph.inner_boundary=0.9", "sph.outer_boundary=1.0"}); })
                 .find("sph.outer_boundary"),
             std::string::npos);
+  EXPECT_NE(input_error([] { load_scene("", {"sph.boundary_spin=frozen"}); }).find("sph.boundary_spin"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"particles=0"}); }).find("particles.count"), std::string::npos);
   EXPECT_NE(input_error([] { load_scene("", {"glass_steps=-1"}); }).find("particles.glass_steps"), std::string::npos);
   // The Cullen-Dehnen switch replaces Balsara's; both on is a contradiction, not a silent choice.

@@ -5,9 +5,13 @@
 // one-sided (the hole's edge seeds the shear disorder that drains a hot disk; results/sph/hot-disk,
 // inner-boundary/), and the disk cannot drain into the hole through them. Outer (sph.outer_boundary =
 // w): the particles placed beyond the disk radius R - w, held the same way, so the free rim (where
-// sigma and T go to zero) cannot spread outwards. The hold is a radial constraint: its force is radial,
-// so it exerts no torque about the origin and does no work on the tangential motion; angular momentum
-// and energy stay conserved as without it (docs/sph.md).
+// sigma and T go to zero) cannot spread outwards. With sph.boundary_spin = "free" (the default) the hold
+// is a radial constraint: its force is radial, so it exerts no torque about the origin and does no work
+// on the tangential motion; angular momentum and energy stay conserved as without it. With "fixed" each
+// held particle also keeps its initial angular velocity, as a grid code's inner boundary keeps its
+// initial state: the rings can neither be braked nor disordered by the disk next to them, and the
+// torque and the work of the forces on them go to the boundary, tallied (RunState::boundary_lz,
+// boundary_energy) so that the budgets still close (docs/sph.md).
 #pragma once
 #include <cstdint>
 
@@ -25,8 +29,16 @@ bool is_held(const Particles& p, std::size_t i);
 // circle at its new polar angle, with its angular momentum kept and no radial velocity.
 void return_held_to_circles(Particles& p);
 
-// After a force pass: the held particles keep only the tangential part of their acceleration (the
-// constraint takes the radial part), so the kicks turn them along their circles.
-void drop_radial_forces_of_held(Particles& p);
+// What the constraint took from the forces on the held particles in one force pass: the torque about
+// the origin and the power (work per unit time) of the accelerations it removed, times the masses.
+struct BoundaryLoad {
+  double torque = 0, power = 0;
+};
+
+// After a force pass. Free spin: the held particles keep only the tangential part of their
+// acceleration (the constraint takes the radial part), so the kicks turn them along their circles; the
+// load is then zero to rounding (a radial force, no radial velocity). Fixed spin: they keep none, so
+// each turns at its initial angular velocity, and the load is the whole force's.
+BoundaryLoad take_constraint_forces(Particles& p, bool fixed_spin);
 
 }  // namespace diskgrav::sph

@@ -25,6 +25,7 @@ struct Scene {
   double eta = 0, alpha = 0, courant = 0, force_factor = 0, accretion_radius = 0, inner_boundary = 0,
          outer_boundary = 0;
   bool balsara = true, cullen_dehnen = false, integral_gradients = false;
+  std::string boundary_spin = "free";  // the held rings: "free" to turn, or "fixed" at their initial rotation
   // [gravity]
   std::string solver, planner, kernel, accel, mode;
   std::int64_t threads = 0, nphi = 0, budget = 0, max_iter = 0;

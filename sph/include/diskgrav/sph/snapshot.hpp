@@ -23,6 +23,10 @@ struct RunState {
   double rim_clamped_mass = 0, mass_not_placed = 0;
   std::int64_t rim_clamped_count = 0;
   std::int64_t gravity_iterations = 0;  // SOR sweeps summed over all steps
+  // The fixed-spin boundary rings (boundary_rings.hpp): the angular momentum and energy the constraint
+  // has taken from the forces so far, and the load of the last force pass (its second half kick is
+  // the next step's first).
+  double boundary_lz = 0, boundary_energy = 0, boundary_torque = 0, boundary_power = 0;
 };
 
 struct Snapshot {
