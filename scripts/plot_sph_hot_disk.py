@@ -91,6 +91,16 @@ def mass_beyond(series, rec, r0):
     return float(2 * math.pi * np.sum(np.array(rec["sigma_r"])[sel] * r[sel]) * (r[1] - r[0]))
 
 
+def rayleigh_unstable_beyond(series, lo=0.5, step=0.05):
+    """The first radius from r = lo, in steps of 0.05, up to 0.15 inside the disk radius, where kappa^2 at
+    t = 0 (local_state: the slope of j^2 = (r v_phi)^2 fitted over +-0.15) is negative: the rotation
+    curve is Rayleigh-unstable there. None if kappa^2 > 0 throughout."""
+    for c in np.arange(lo, scene_value(series, "disk.radius") - 0.15 + 1e-9, step):
+        if local_state(series, float(c))["kappa2"] < 0:
+            return float(round(c, 2))
+    return None
+
+
 def toomre_q(series, c):
     st = local_state(series, c)
     c2 = scene_value(series, "disk.gamma") * st["T"]
@@ -193,6 +203,7 @@ def analyse(d):
         "dE_over_E": [r["drift"]["energy"] for r in recs],
         "mass_error": abs(last["mass"]["total"] - m0) / m0,
         "rim_clamped_fraction": s["initial"]["rim_clamped_fraction"],
+        "rayleigh_unstable_beyond": rayleigh_unstable_beyond(s),
         "sound_speed_t0": {str(c): math.sqrt(scene_value(s, "disk.gamma") * local_state(s, c)["T"]) for c in (1.5, 1.8)},
         "mass_beyond_2": {str(t): mass_beyond(s, min(recs, key=lambda r: abs(r["time"] - t)), 2.0) for t in (0.0, 8.0, 16.0, 32.0)},
         "energy_bound_passed_at": next((r["time"] for r in recs if abs(r["drift"]["energy"]) > scene_value(s, "run.max_energy_drift")), None),
@@ -244,13 +255,15 @@ def table(rows):
                      f"{100 * r['profile_change']['wide'][-1]:.1f} % | {'yes' if worst < BOUND else '**no**'} "
                      f"(max {100 * worst:.1f} %{'' if passed is None else f', from t = {passed:.1f}'}) | {r['dL_over_L'][-1]:.1e} | {r['dE_over_E'][-1]:.1e} | "
                      f"{100 * r['accreted_fraction']:.2f} % / {100 * r['lost_fraction']:.2f} % | {r['mass_error']:.0e} |")
-    lines += ["", "| run | clamped mass at t = 0 | c = (gamma* T)^(1/2) at r = 1.5, 1.8 | mass beyond r = 2 at t = 0 / 8 / 16 / 32 | "
-                  "abs(dE/E) past run.max_energy_drift at |", "|---|---|---|---|---|"]
+    lines += ["", "| run | clamped mass at t = 0 | j^2 = (r v_phi)^2 falls (kappa^2 < 0, Rayleigh-unstable) at t = 0 from r = | "
+                  "c = (gamma* T)^(1/2) at r = 1.5, 1.8 | mass beyond r = 2 at t = 0 / 8 / 16 / 32 | "
+                  "abs(dE/E) past run.max_energy_drift at |", "|---|---|---|---|---|---|"]
     for r in rows:
         c = ", ".join(f"{v:.2f}" for v in r["sound_speed_t0"].values())
         m = " / ".join(f"{v:.3f}" for v in r["mass_beyond_2"].values())
         passed = "-" if r["energy_bound_passed_at"] is None else f"t = {r['energy_bound_passed_at']:.1f}"
-        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {c} | {m} | {passed} |")
+        ray = "-" if r["rayleigh_unstable_beyond"] is None else f"{r['rayleigh_unstable_beyond']:g}"
+        lines.append(f"| {r['name']} | {100 * r['rim_clamped_fraction']:.1f} % | {ray} | {c} | {m} | {passed} |")
     lines += ["", "First time each 0.1-wide bin's sigma has changed by more than 5 % (sign of the change; bins "
                   "labelled by their inner edge):", "", "| run | " + " | ".join(f"{b['r']:g}" for b in rows[0]["front_5pc"]) + " |",
               "|---|" + "---|" * len(rows[0]["front_5pc"])]
