@@ -210,7 +210,7 @@ def analyse(d):
         "accreted_fraction": last["mass"]["accreted"] / m0,
         "lost_fraction": last["mass"]["lost"] / m0,
         "profiles": {str(t): binned(s, min(recs, key=lambda r: abs(r["time"] - t)), 0.3, 1.8)[1].tolist()
-                     for t in (0.0, 8.0, 16.0, 24.0, 32.0)},
+                     for t in (0.0, 8.0, 16.0, 24.0, 32.0) + ((last["time"],) if last["time"] > 32.5 else ())},
         "transport": transport(s),
         "scene_sha256": scene_sha256(s),
         "run_git_commit": s["provenance"].get("git_commit"),
@@ -242,6 +242,8 @@ def table(rows):
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
                         for t in (2, 4, 8, 16, 24, 32))
+        if r["t_end"] > 32.5:  # a run continued past t = 32 (the light disk's two orbits): its last change too
+            pc += f" (t = {r['t_end']:g}: {100 * r['profile_change']['inner'][-1]:.1f} %)"
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
         start = f"glass, {r['glass_steps']} steps" if r["glass_steps"] else "rings"
