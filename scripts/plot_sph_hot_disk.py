@@ -34,6 +34,12 @@ from results_io import git_commit, write_atomically  # noqa: E402
 BOUND = 0.05                 # "within a few percent": the CTest's bound, over [0.5, 1.6]
 RANGES = {"inner": (0.5, 1.6), "wide": (0.3, 1.8)}
 Q_RADII = (0.5, 1.0, 1.5)
+T_END = 32.0                 # scripts/sph-hot-disk's run.t_end; a run restarted past it (rows 23-24) is "continued"
+
+
+def continued(t_end):
+    """Whether a run went on past the script's t = 32 (its last record is then reported too)."""
+    return t_end > T_END + 0.5
 
 
 def binned(series, rec, lo, hi, width=0.1):
@@ -210,7 +216,7 @@ def analyse(d):
         "accreted_fraction": last["mass"]["accreted"] / m0,
         "lost_fraction": last["mass"]["lost"] / m0,
         "profiles": {str(t): binned(s, min(recs, key=lambda r: abs(r["time"] - t)), 0.3, 1.8)[1].tolist()
-                     for t in (0.0, 8.0, 16.0, 24.0, 32.0) + ((last["time"],) if last["time"] > 32.5 else ())},
+                     for t in (0.0, 8.0, 16.0, 24.0, 32.0) + ((last["time"],) if continued(last["time"]) else ())},
         "transport": transport(s),
         "scene_sha256": scene_sha256(s),
         "run_git_commit": s["provenance"].get("git_commit"),
@@ -242,7 +248,7 @@ def table(rows):
         q = ", ".join(f"{v:.1f}" for v in r["Q_t0"].values())
         pc = " / ".join(f"{100 * at(r, 'profile_change', t):.1f} %" if t <= r["t_end"] + 1e-6 else "-"
                         for t in (2, 4, 8, 16, 24, 32))
-        if r["t_end"] > 32.5:  # a run continued past t = 32 (the light disk's two orbits): its last change too
+        if continued(r["t_end"]):  # the light disk's two orbits take past t = 32: its last change too
             pc += f" (t = {r['t_end']:g}: {100 * r['profile_change']['inner'][-1]:.1f} %)"
         worst = max(r["profile_change"]["inner"])
         passed = next((t for t, c in zip(r["time"], r["profile_change"]["inner"]) if c >= BOUND), None)
