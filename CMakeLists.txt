@@ -30,9 +30,12 @@ if(DISKGRAV_TESTS)
   include(GoogleTest)
 endif()
 
-add_subdirectory(solvers)
-add_subdirectory(sph)
-add_subdirectory(validation)
+add_subdirectory(solvers)      # diskgrav::solvers (and diskgrav::mpi): grids, the interface, the backends
+add_subdirectory(io)           # diskgrav::io: HDF5, atomic output, provenance
+add_subdirectory(validation)   # diskgrav::validation: analytic disks, references, accuracy and stability
+add_subdirectory(sph)          # diskgrav::sph: the SPH disk coupled to any solver
+add_subdirectory(app)          # the diskgrav program
+add_subdirectory(scripts)      # tests of the study and plotting scripts
 if(DISKGRAV_BENCH)
   add_subdirectory(bench)
 endif()

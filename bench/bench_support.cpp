@@ -69,7 +69,7 @@ int run(int argc, char** argv, void (*register_benchmarks)()) {
     std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
     return 2;
   }
-  // Provenance (DESIGN.md "Files") as context strings of Google Benchmark's own JSON.
+  // Provenance (docs/design.md "Files") as context strings of Google Benchmark's own JSON.
   const nlohmann::json provenance = to_json(collect_provenance(Fftw::resolve_threads(0)));
   for (const auto& [key, value] : provenance.items())
     benchmark::AddCustomContext("diskgrav_" + key, value.is_string() ? value.get<std::string>() : value.dump());

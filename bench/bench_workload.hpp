@@ -86,7 +86,7 @@ inline Particles workload_particles(std::size_t count) {
 }
 
 // One in-place r2c + c2r pair of the padded 2n x 2n grid with the solver's planner and threads: the
-// reference every solve is divided by (DESIGN.md "Performance conventions").
+// reference every solve is divided by (docs/design.md "Performance conventions").
 template <class Real>
 void BM_FftwPair(benchmark::State& state) {
   const PeakMemory memory;

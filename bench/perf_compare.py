@@ -346,7 +346,7 @@ def run_executable(build, exe, perf_set, out):
                if isinstance(e, dict) and e.get("run_type", "iteration") == "iteration"}
     if threads - {1, 1.0, None}:
         raise BadInput(f"{exe} ran on {sorted(threads)} threads; the perf set must run on one")
-    # Provenance (DESIGN.md "Files"): the executables write it into the context (bench_support.cpp);
+    # Provenance (docs/design.md "Files"): the executables write it into the context (bench_support.cpp);
     # a run without it, or of a non-Release build, is no baseline and no fair comparison.
     context = doc.get("context", {})
     if "diskgrav_git_commit" not in context:

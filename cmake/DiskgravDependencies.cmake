@@ -1,4 +1,4 @@
-# Finds every dependency as DESIGN.md says: FFTW with pkg-config and find_library, HDF5 and MPI with
+# Finds every dependency as docs/design.md says: FFTW with pkg-config and find_library, HDF5 and MPI with
 # CMake's own modules. Exposes imported targets only.
 find_package(PkgConfig REQUIRED)
 # Double and single precision (fftw3f: the Cartesian solver's single-precision option), each with its

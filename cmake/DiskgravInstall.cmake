@@ -4,7 +4,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS diskgrav_solvers diskgrav_io diskgrav_validation EXPORT diskgravTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS diskgrav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/solvers/include/ ${PROJECT_SOURCE_DIR}/validation/include/
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/solvers/include/ ${PROJECT_SOURCE_DIR}/io/include/
+                  ${PROJECT_SOURCE_DIR}/validation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT diskgravTargets NAMESPACE diskgrav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/diskgrav)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/diskgravConfig.cmake.in

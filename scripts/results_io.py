@@ -1,5 +1,5 @@
 """Shared by the Python result scripts (scripts/*.py): the provenance commit and atomic writes
-(DESIGN.md "Files": write to a temporary name in the same folder, fsync, rename over the final name)."""
+(docs/design.md "Files": write to a temporary name in the same folder, fsync, rename over the final name)."""
 import os
 import subprocess
 import tempfile

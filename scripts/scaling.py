@@ -7,13 +7,13 @@ import subprocess
 import sys
 import tempfile
 
-# The paper's own figures (PAPER.md 2.2), shown beside ours as reference rows, never as measurements.
+# The paper's own figures (docs/method.md §2.2), shown beside ours as reference rows, never as measurements.
 PAPER_ROWS = [
     {"solver": "paper (Sombrero): Cartesian convolution, 1 processor", "n": 1024, "threads": 1, "ranks": 1,
-     "seconds": 1.0, "fftw_pair_seconds": None, "peak_rss_bytes": None, "source": "PAPER.md 2.2 (reported)"},
+     "seconds": 1.0, "fftw_pair_seconds": None, "peak_rss_bytes": None, "source": "docs/method.md §2.2 (reported)"},
     {"solver": "paper (Sombrero): Cartesian convolution, 256 processes (NKS-30T)", "n": 16384, "threads": 1,
      "ranks": 256, "seconds": 0.5, "fftw_pair_seconds": None, "peak_rss_bytes": None,
-     "source": "PAPER.md 2.2 (reported)"},
+     "source": "docs/method.md §2.2 (reported)"},
 ]
 
 

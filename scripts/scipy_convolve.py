@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The Cartesian solve as a user would otherwise write it: the paper's free-space convolution
-Phi_p = -sum_s q_s K(x_p - x_s), q_s = sigma_s h^2, K = 1/r and K(0) = 1 / (0.5 h) (PAPER.md 2.2), with
+Phi_p = -sum_s q_s K(x_p - x_s), q_s = sigma_s h^2, K = 1/r and K(0) = 1 / (0.5 h) (docs/method.md §2.2), with
 scipy.signal.fftconvolve on the doubled (Hockney) grid: the kernel array holds K at every offset
 (-n .. n-1) h of the 2n x 2n grid, and the n x n block of the linear convolution that belongs to the
 grid's own cells is Phi. Per size it
@@ -109,8 +109,8 @@ def main():
     ap.add_argument("--n", "--sizes", dest="n", default="512,1024,2048", help="sizes n (n x n cells)")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--json")
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder holding validation/diskgrav")
-    ap.add_argument("--diskgrav", help="the diskgrav program (default: BUILD/validation/diskgrav)")
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder holding app/diskgrav")
+    ap.add_argument("--diskgrav", help="the diskgrav program (default: BUILD/app/diskgrav)")
     ap.add_argument("--tol", type=float, default=1e-10)
     ap.add_argument("--child", type=int, help=argparse.SUPPRESS)  # internal: one size, result to --out
     ap.add_argument("--out", help=argparse.SUPPRESS)

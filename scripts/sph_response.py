@@ -133,7 +133,7 @@ def main():
                 F = grid_phi(exe, solver, k, L, tmp) / exact_phi(k, L)
                 rows[solver].append({"cells_per_wavelength": n, "wavelength": lam, "k": k, "F": F})
                 print(flush=True, *[f"{solver:11s} {n:3d} cells/lambda  lambda = {lam:.3f}  F = {F:.4f}"])
-    # The paper's disk at r = 1.2 (PAPER.md 3): Maclaurin sigma, T = 0.01 sigma / sigma(0.1), kappa^2
+    # The paper's disk at r = 1.2 (docs/method.md §3): Maclaurin sigma, T = 0.01 sigma / sigma(0.1), kappa^2
     # of the Keplerian + Maclaurin rotation curve v^2 = M_c / r + pi^2 sigma0 r^2 / (2 R) (the Maclaurin
     # disk's exact in-plane field), pressure neglected in kappa.
     M, R, Mc, gamma = 0.5, 2.0, 0.5, 1.667

@@ -1,5 +1,4 @@
-# solvers/: grids, the GravitySolver interface, the FFTW layer, kernels and the backends (diskgrav::solvers),
-# and the file layer shared by every harness (diskgrav::io).
+# solvers/: grids, the GravitySolver interface, the FFTW layer, kernels and the backends (diskgrav::solvers).
 
 diskgrav_library(diskgrav_solvers solvers
   src/grid.cpp
@@ -26,16 +25,6 @@ if(DISKGRAV_MPI)
   target_link_libraries(diskgrav_mpi PUBLIC diskgrav_solvers MPI::MPI_CXX ${FFTW3_MPI_LIBRARY} PRIVATE fmt::fmt)
 endif()
 
-diskgrav_library(diskgrav_io io
-  src/h5_file.cpp
-  src/atomic_output.cpp
-  src/provenance.cpp
-  ${DISKGRAV_BUILD_INFO_CPP}
-)
-add_dependencies(diskgrav_io diskgrav_build_info)
-target_include_directories(diskgrav_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(diskgrav_io PUBLIC nlohmann_json::nlohmann_json PRIVATE ${HDF5_C_LIBRARIES} FFTW3::fftw3 fmt::fmt)
-
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(solvers_tests
     SOURCES tests/test_green_kernel.cpp tests/test_cartesian_solver.cpp tests/test_cloud_in_cell.cpp
@@ -45,9 +34,6 @@ if(DISKGRAV_TESTS)
   diskgrav_add_gtest(solvers_alloc_tests
     SOURCES tests/test_no_allocation.cpp
     LIBS diskgrav_solvers diskgrav_validation)
-  diskgrav_add_gtest(io_tests
-    SOURCES tests/test_io.cpp
-    LIBS diskgrav_io diskgrav_solvers)
 endif()
 
 if(DISKGRAV_TESTS AND DISKGRAV_MPI)

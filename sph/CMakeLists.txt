@@ -1,4 +1,4 @@
-# sph/: 2D thin-disk SPH coupled to any GravitySolver (diskgrav::sph), run by `diskgrav sph`.
+# sph/: 2D thin-disk SPH coupled to any GravitySolver (diskgrav::sph), run by `diskgrav sph` (app/).
 
 # The default scene is compiled in from scenes/default.toml (one source of truth for its keys).
 set(default_scene ${PROJECT_SOURCE_DIR}/scenes/default.toml)
@@ -33,10 +33,6 @@ if(DISKGRAV_TESTS)
     SOURCES tests/test_kernel.cpp tests/test_scene.cpp tests/test_sod.cpp tests/test_gravity_coupling.cpp
             tests/test_disk.cpp tests/test_glass.cpp tests/test_hydro_forces.cpp tests/test_diagnostics.cpp
     LIBS diskgrav_sph diskgrav_validation)
-  add_test(NAME sph_cli_bad_input
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>
-                   ${PROJECT_SOURCE_DIR}/scenes)
-  set_tests_properties(sph_cli_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
   add_test(NAME sph_wave_growth
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/wave_growth.py $<TARGET_FILE:diskgrav>
                    ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/scripts)

@@ -1,4 +1,4 @@
-// Cartesian backend: Hockney's zero-padded FFT convolution (PAPER.md 2.2).
+// Cartesian backend: Hockney's zero-padded FFT convolution (docs/method.md §2.2).
 //
 // The padded grid is Nx x Ny = 2nx x 2ny. Charges sit in the lower-left quadrant, zeros elsewhere; the
 // kernel is extended periodically over the doubled domain, K(i) = K(i - Nx) for i > nx, so the cyclic

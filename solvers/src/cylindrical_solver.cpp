@@ -1,5 +1,5 @@
 // Cylindrical backend: angular FFT + per-harmonic (r, z) Laplace problems by block SOR or directly
-// (PAPER.md 2.1; the derivation and measured numbers are in docs/cylindrical-solver.md).
+// (docs/method.md §2.1; the derivation and measured numbers are in docs/cylindrical-solver.md).
 //
 // Per harmonic m the potential Phi_m(r, z) solves (1/r) d/dr(r dPhi/dr) - m^2/r^2 Phi + d2Phi/dz2 = 0 for
 // z > 0 with dPhi/dz = 2 pi sigma_m at z = 0 and Dirichlet values on the side r = R and the top z = zmax.
@@ -7,7 +7,7 @@
 //   a_in_i (P_i - P_{i-1}) + a_out_i (P_i - P_{i+1}) + (m^2 / r_i) P_i + c_i (2 P_j - P_{j-1} - P_{j+1}) = 0
 // with a_in_i = r_{i-1/2} / hr^2 (zero at the axis face: the axis carries no flux, which keeps every m
 // regular), a_out_i = r_{i+1/2} / hr^2, c_i = r_i / hz^2. It is symmetric positive definite. Ghost cells
-// close it: at the bottom (P_0 - P_{-1}) / hz = 2 pi sigma (DESIGN.md), at the side and top faces
+// close it: at the bottom (P_0 - P_{-1}) / hz = 2 pi sigma (docs/design.md), at the side and top faces
 // P_ghost = 2 P_face - P_inside. So a line j has the tridiagonal matrix T = K_m + dz C with dz = 1 at the
 // bottom line, 2 inside, 3 at the top line, and the sources b sit on the bottom and top lines and the
 // outer column. The operator is real: the real and imaginary parts of a harmonic are two independent
@@ -731,7 +731,7 @@ void CylindricalSolver::summarise_harmonics() {
 }
 
 // Spectrum of Phi at height z: between cell centres linear; below the first centre the line through
-// the ghost value, Phi(z) = Phi_{1/2} - 2 pi sigma (hz/2 - z), which at z = 0 is DESIGN.md's
+// the ghost value, Phi(z) = Phi_{1/2} - 2 pi sigma (hz/2 - z), which at z = 0 is docs/design.md's
 // second-order in-plane value Phi(0) = Phi_{1/2} - pi hz sigma.
 void CylindricalSolver::plane_spectrum(double z) {
   const int nr = grid().nr;

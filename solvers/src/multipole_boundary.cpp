@@ -1,5 +1,5 @@
 // Multipole expansion of a thin disk's mass about its centre of mass (or the axis) and its values on the cylinder's
-// side and top faces (PAPER.md 2.1: MacCullagh's formula at order 2).
+// side and top faces (docs/method.md §2.1: MacCullagh's formula at order 2).
 #include "diskgrav/multipole_boundary.hpp"
 
 #include <algorithm>

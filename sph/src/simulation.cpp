@@ -213,7 +213,7 @@ PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
   for (std::size_t i = 0; i < p.size(); ++i)
     p.entropy[i] = disk.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.gamma);
   // Rotational equilibrium v_phi^2 / r = -g_r with the code's own pressure force and gravity at the
-  // particles (PAPER.md 2), v = 0 while measuring so no viscosity acts.
+  // particles (docs/method.md §2), v = 0 while measuring so no viscosity acts.
   std::fill(p.vx.begin(), p.vx.end(), 0.0);
   std::fill(p.vy.begin(), p.vy.end(), 0.0);
   compute_forces();

@@ -311,7 +311,7 @@ TEST(InitialConditions, RimClampAffectsOnlyAThinLayer) {
   Simulation sim(load_scene(hot_disk, {"particles=3000", "disk.temperature=0.01"}));
   sim.initialise();
   const auto& r = sim.initial_report();
-  // The paper's rim layer is ~6e-4 of the radius (PAPER.md 2); on particles the outermost ring or two.
+  // The paper's rim layer is ~6e-4 of the radius (docs/method.md §2); on particles the outermost ring or two.
   EXPECT_LT(r["rim_clamped_fraction"].get<double>(), 0.01);
   // The discrete disk starts in balance: -a_r = v_phi^2 / r with the code's own forces, and it
   // still holds after the forces are recomputed with the velocities (viscosity kept off by Balsara).

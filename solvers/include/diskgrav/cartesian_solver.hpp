@@ -1,6 +1,6 @@
 // Cartesian backend: the in-plane potential as the discrete convolution Phi = -q * K on the doubled
 // (Hockney zero-padded) grid by FFTW real transforms, equal to direct summation up to round-off
-// (PAPER.md 2.2). The solve reads as its steps: forward transform of the padded charges, multiply by
+// (docs/method.md §2.2). The solve reads as its steps: forward transform of the padded charges, multiply by
 // the kernel spectrum, inverse transform, extract the physical quadrant. The 2D transforms are done as
 // row and column passes so that the known-zero half of the rows is never transformed and the column
 // transforms, the multiply and the inverse column transforms run block by block in cache.

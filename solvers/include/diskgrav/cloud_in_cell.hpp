@@ -1,4 +1,4 @@
-// Cloud-in-cell (bilinear) weights on a cell-centred Cartesian grid (PAPER.md 2: particle masses to the
+// Cloud-in-cell (bilinear) weights on a cell-centred Cartesian grid (docs/method.md §2: particle masses to the
 // grid and forces back with the same kernel, so a particle exerts no force on itself).
 #pragma once
 #include <algorithm>

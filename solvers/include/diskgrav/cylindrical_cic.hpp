@@ -1,6 +1,6 @@
 // Cloud-in-cell weights on the cylindrical grid (r, phi): density-conserving radial weights, so a
 // uniform particle distribution deposits a uniform sigma in every ring including the one at the axis,
-// linear weights in phi, periodic. Deposit and interpolation use the same stencil (PAPER.md 2).
+// linear weights in phi, periodic. Deposit and interpolation use the same stencil (docs/method.md §2).
 #pragma once
 #include <array>
 #include <cstddef>

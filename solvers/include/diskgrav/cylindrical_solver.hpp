@@ -1,4 +1,4 @@
-// Cylindrical backend (PAPER.md 2.1, DESIGN.md "Grids"): the 3D Laplace problem above the disk plane in
+// Cylindrical backend (docs/method.md §2.1, docs/design.md "Grids"): the 3D Laplace problem above the disk plane in
 // a cylinder, decoupled into angular harmonics by a real FFT along phi; each harmonic m is a 2D (r, z)
 // problem solved by block (line) SOR with a per-harmonic optimal omega, or directly. The solve reads as
 // its steps: angular FFT of sigma per ring -> boundary values (multipole expansion) -> per-harmonic
@@ -49,7 +49,7 @@ struct SolveControl {
 };
 
 struct CylindricalOptions {
-  // Vertical grid: nz cells of height hz, zmax = nz hz. Defaults hz = hr, zmax = radius (PAPER.md 2.1,
+  // Vertical grid: nz cells of height hz, zmax = nz hz. Defaults hz = hr, zmax = radius (docs/method.md §2.1,
   // ours). Given two of them the third follows; zmax / hz is rounded to an even number of cells (nz
   // must be even, at least 4).
   int nz = 0;

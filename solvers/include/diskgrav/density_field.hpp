@@ -1,5 +1,5 @@
 // A surface density the solvers can sample on their own cells: point values at cell centres or exact
-// cell averages, whichever the solver's kernel is built for (DESIGN.md "Grids").
+// cell averages, whichever the solver's kernel is built for (docs/design.md "Grids").
 #pragma once
 
 namespace diskgrav {

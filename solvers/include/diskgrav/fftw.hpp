@@ -1,5 +1,5 @@
 // The one thin FFTW layer both solvers share: aligned buffers that free themselves, RAII plans, the
-// planner flag by name, threads, and wisdom saved and reloaded across runs (DESIGN.md "Performance").
+// planner flag by name, threads, and wisdom saved and reloaded across runs (docs/design.md "Performance conventions").
 #pragma once
 #include <fftw3.h>
 

@@ -1,4 +1,4 @@
-// The one interface through which drivers and harnesses use any self-gravity backend (DESIGN.md
+// The one interface through which drivers and harnesses use any self-gravity backend (docs/design.md
 // "The GravitySolver interface"). A backend owns its cells (in a distributed run: this rank's cells),
 // loads a surface density onto them, solves for the disk's in-plane potential Phi (G = 1, Phi < 0 for
 // positive mass) and the acceleration g = -grad Phi, and reports each solve.

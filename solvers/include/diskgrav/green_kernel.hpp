@@ -1,4 +1,4 @@
-// Green's function kernels of the Cartesian convolution (PAPER.md 2.2): the value K that multiplies a
+// Green's function kernels of the Cartesian convolution (docs/method.md §2.2): the value K that multiplies a
 // cell's charge q = sigma hx hy in Phi(x0) = -sum q K(x0 - x), and the force kernel D = -grad K in
 // g(x0) = -sum q D(x0 - x), for the displacement (i hx, j hy) from source to target cell.
 #pragma once

@@ -1,4 +1,4 @@
-// Grid descriptions shared by every part (DESIGN.md "Grids"): cell-centred Cartesian and cylindrical
+// Grid descriptions shared by every part (docs/design.md "Grids"): cell-centred Cartesian and cylindrical
 // planes. Cartesian arrays are row-major with y slow, a[j*nx + i]; cylindrical a[k*nr + i].
 #pragma once
 #include <cstddef>

@@ -1,5 +1,5 @@
 // How a cylindrical solve shares its angular harmonics among the processes of a distributed run
-// (PAPER.md 2.1: "harmonics are distributed over processes"; docs/mpi.md). The serial solver has no
+// (docs/method.md §2.1: "harmonics are distributed over processes"; docs/mpi.md). The serial solver has no
 // exchange and owns every harmonic; the MPI one is MpiHarmonicExchange (mpi_cylindrical.hpp), so this
 // library itself stays free of MPI.
 #pragma once

@@ -1,6 +1,6 @@
 // Far-field boundary values of the cylindrical solver: the multipole expansion of a thin disk's mass
 // about its centre of mass, evaluated on the cylinder's side (r = R) and top (z = zmax). Order 2
-// (monopole + quadrupole) is MacCullagh's formula of PAPER.md 2.1; higher orders push the boundary
+// (monopole + quadrupole) is MacCullagh's formula of docs/method.md §2.1; higher orders push the boundary
 // error below the discretisation error.
 #pragma once
 #include <span>
@@ -11,7 +11,7 @@
 namespace diskgrav {
 
 // The 3D domain of the cylindrical solver: the plane grid and nz cells of height hz above it,
-// centred at z_j = (j + 1/2) hz, so the disk plane is the bottom face (DESIGN.md "Grids").
+// centred at z_j = (j + 1/2) hz, so the disk plane is the bottom face (docs/design.md "Grids").
 struct CylinderDomain {
   CylindricalGrid plane;
   int nz = 0;

@@ -1,5 +1,5 @@
 // How a grid value of sigma relates to the density: a point sample at the cell centre or the cell
-// average (DESIGN.md "Grids"). Each kernel is built for one of them.
+// average (docs/design.md "Grids"). Each kernel is built for one of them.
 #pragma once
 #include <string_view>
 

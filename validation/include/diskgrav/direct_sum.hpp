@@ -1,5 +1,5 @@
 // Direct summation of the discrete sum Phi(x_p) = -sum_s q_s K(x_p - x_s), O(N^2) in cells, threaded:
-// the exactness reference of the convolution (PAPER.md 2.2), for small grids.
+// the exactness reference of the convolution (docs/method.md §2.2), for small grids.
 #pragma once
 #include <span>
 #include <vector>

@@ -20,7 +20,7 @@ namespace diskgrav {
 // ---- Shared pieces ----
 
 // The cylinder of the omega and warm-start studies: nr x nphi plane cells, hr = radius / nr, and the
-// solver's default height (hz = hr, zmax = radius: PAPER.md 2.1, ours), so nz = nr rounded to even.
+// solver's default height (hz = hr, zmax = radius: docs/method.md §2.1, ours), so nz = nr rounded to even.
 // The default radius 2 is twice the rim of the `clumps` disk, as in the paper.
 struct StudyCylinder {
   int nr = 64, nphi = 128;
@@ -47,7 +47,7 @@ PlaneError plane_error(const CylindricalGrid& g, std::span<const double> a, std:
 // reference_on(disk, CylindricalGrid) the studies need, without its sector averages (seconds per grid).
 std::vector<double> exact_on_plane(const AnalyticDisk& disk, const CylindricalGrid& g);
 
-// The warm start of a time step whose density changed (PAPER.md 2.1): `before` solved exactly (the
+// The warm start of a time step whose density changed (docs/method.md §2.1): `before` solved exactly (the
 // direct method: the converged solution of the previous step), then `after` loaded, so that the next
 // solve with StartMode::warm starts from that solution. Shared by the warm-start study and the accuracy
 // harness's warm rows.

@@ -4,7 +4,7 @@
 // |sum m e^{-i m phi}| / sum m for m = 1..16 in radial bins, clumps (particles whose SPH sigma exceeds a
 // threshold and is the largest within their support), mass / momentum / angular momentum / energy
 // budgets with what was removed, and the Jeans length lambda_J = c^2 / (G sigma) in grid cells with
-// c^2 = T* = p*/sigma (the paper's choice, PAPER.md 3; adiabatic waves see gamma* T*).
+// c^2 = T* = p*/sigma (the paper's choice, docs/method.md §3; adiabatic waves see gamma* T*).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <vector>

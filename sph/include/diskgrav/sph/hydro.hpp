@@ -1,4 +1,4 @@
-// The SPH gas dynamics of the thin disk (PAPER.md 1) in the grad-h ("conservative") formulation of
+// The SPH gas dynamics of the thin disk (docs/method.md §1) in the grad-h ("conservative") formulation of
 // Springel & Hernquist (2002) with the entropy A of p* = A sigma^gamma* as thermal variable:
 //   density:   sigma_i = sum_j m_j W(r_ij, h_i),  h_i = eta sqrt(m_i / sigma_i)   (solved per particle)
 //              Omega_i = 1 + h_i / (2 sigma_i) sum_j m_j dW(r_ij, h_i)/dh          (2D grad-h term)

@@ -1,4 +1,4 @@
-// Initial conditions of the paper's disk (PAPER.md 2-3): a Maclaurin disk sigma0 sqrt(1 - r^2/R^2),
+// Initial conditions of the paper's disk (docs/method.md §2-3): a Maclaurin disk sigma0 sqrt(1 - r^2/R^2),
 // M_disk = 2 pi sigma0 R^2 / 3, with additive ring bumps amplitude cos^2(pi (r - r_k) / width) for
 // |r - r_k| < width / 2, and T proportional to the unperturbed sigma, T(r_T) = T0. An optional inner
 // taper sin^2(pi (r - r_a) / (2 w)) over r_a < r < r_a + w (r_a the accretion radius) takes sigma

@@ -1,4 +1,4 @@
-// SPH snapshots (DESIGN.md "Files"): one HDF5 file per output, every particle array as a 1D dataset
+// SPH snapshots (docs/design.md "Files"): one HDF5 file per output, every particle array as a 1D dataset
 // (x, y, vx, vy, m, h, sigma, entropy, the derived fields and accelerations, id), scalars and the run
 // state as root attributes (time, step, solver, scene name and the full merged scene text, removal
 // tallies, initial budgets), the cylindrical solver's warm state as a dataset, provenance attributes.

@@ -1,5 +1,5 @@
 // `diskgrav potential`: the potential and accelerations of a density grid read from HDF5, written to
-// HDF5 atomically (DESIGN.md "Files"). The grid attribute picks the backend (Cartesian convolution or
+// HDF5 atomically (docs/design.md "Files"). The grid attribute picks the backend (Cartesian convolution or
 // cylindrical angular FFT + SOR). Every input is checked before the solve; nothing is written on any
 // error. Under mpirun with K > 1 ranks (or with --transform) the distributed backends run (docs/mpi.md):
 // each rank reads only its rows of a Cartesian density, the results are gathered to rank 0, which

@@ -1,4 +1,4 @@
-// AtomicOutput: write beside the final name, fsync, rename over it, fsync the folder (DESIGN.md
+// AtomicOutput: write beside the final name, fsync, rename over it, fsync the folder (docs/design.md
 // "Files"): an interrupted run leaves the old file or the complete new one, never a truncated one.
 #include "diskgrav/atomic_output.hpp"
 

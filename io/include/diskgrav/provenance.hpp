@@ -1,4 +1,4 @@
-// Provenance of every result (DESIGN.md "Files"): git commit, build type and flags, compiler, FFTW
+// Provenance of every result (docs/design.md "Files"): git commit, build type and flags, compiler, FFTW
 // version, CPU model, threads and ranks, host and time, so a number can be traced and rerun.
 #pragma once
 #include <nlohmann/json.hpp>

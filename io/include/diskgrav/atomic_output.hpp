@@ -1,4 +1,4 @@
-// Atomic output files (DESIGN.md "Files"): write to a temporary name in the same folder, fsync, rename
+// Atomic output files (docs/design.md "Files"): write to a temporary name in the same folder, fsync, rename
 // over the final name. An interrupted or failed write never leaves a file under the final name.
 #pragma once
 #include <filesystem>

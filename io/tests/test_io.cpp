@@ -265,7 +265,7 @@ TEST_F(H5Errors, HdfLibraryPrintsNothing) {
 
 // ---- interplay with h5py, the tool users write inputs and read outputs with ------------------------
 
-// Runs a Python script with Debian's interpreter (DESIGN.md: /usr/bin/python3 has numpy and h5py);
+// Runs a Python script with Debian's interpreter (docs/design.md: /usr/bin/python3 has numpy and h5py);
 // returns false, so the caller skips, where that interpreter or h5py is missing.
 bool h5py_available() {
   static const bool available =

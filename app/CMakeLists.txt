@@ -1,0 +1,38 @@
+# app/: the `diskgrav` program (one file per subcommand), its command-line tests and the install test.
+
+add_executable(diskgrav
+  main.cpp
+  potential_command.cpp
+  accuracy_command.cpp
+  stability_command.cpp
+  sph_command.cpp
+  world.cpp
+)
+target_link_libraries(diskgrav PRIVATE diskgrav_sph diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
+if(DISKGRAV_MPI)
+  target_link_libraries(diskgrav PRIVATE diskgrav_mpi)
+  target_compile_definitions(diskgrav PRIVATE DISKGRAV_HAVE_MPI)
+endif()
+target_compile_options(diskgrav PRIVATE -Wall -Wextra)
+
+if(DISKGRAV_TESTS)
+  # The command line end to end: bad inputs, atomic output, an independent direct sum, the SPH runner.
+  add_test(NAME cli_bad_input
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.py $<TARGET_FILE:diskgrav>)
+  add_test(NAME cli_potential_equals_direct_sum
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
+  add_test(NAME sph_cli_bad_input
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(cli_bad_input cli_potential_equals_direct_sum PROPERTIES TIMEOUT 120)
+  set_tests_properties(sph_cli_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+  if(DISKGRAV_MPI)
+    # `mpirun -np K diskgrav potential` against the serial run, and its refusals.
+    diskgrav_add_mpi_test(cli_potential_mpi RANKS 1 2 3 4
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_mpi.py $<TARGET_FILE:diskgrav> @MPIRUN@)
+  endif()
+  # A user's project built against the installed package (tests/install_consumer.sh).
+  add_test(NAME install_and_find_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 180)
+endif()

@@ -1,0 +1,21 @@
+# scripts/: tests of the study and plotting scripts (the scripts themselves run from the shell).
+
+if(DISKGRAV_TESTS)
+  # scripts/scipy_convolve.py's scipy.signal.fftconvolve equals `diskgrav potential --kernel paper` (no timing asserted).
+  add_test(NAME scipy_fftconvolve_equals_cartesian_paper
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_convolve.py --n 32,48 --repeats 1
+                   --diskgrav $<TARGET_FILE:diskgrav>)
+  # scripts/plot_pareto.py's series, winners per accuracy level, fronts and summary on hand-made rows.
+  add_test(NAME plot_pareto_on_known_rows
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/plot_pareto_test.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/plot_pareto.py)
+  set_tests_properties(scipy_fftconvolve_equals_cartesian_paper plot_pareto_on_known_rows PROPERTIES TIMEOUT 120)
+  if(DISKGRAV_MPI)
+    # The performance model regenerates from the committed timings (into the build folder).
+    add_test(NAME mpi_model_from_committed_timings
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi-model
+                     ${PROJECT_SOURCE_DIR}/results/scaling/mpi_timings.json ${CMAKE_CURRENT_BINARY_DIR}/mpi_model)
+    set_tests_properties(mpi_model_from_committed_timings PROPERTIES TIMEOUT 30
+                         PASS_REGULAR_EXPRESSION "16384\\^2 cells on 256 processes")
+  endif()
+endif()
