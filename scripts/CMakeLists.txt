@@ -10,6 +10,13 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/plot_pareto_test.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/plot_pareto.py)
   set_tests_properties(scipy_fftconvolve_equals_cartesian_paper plot_pareto_on_known_rows PROPERTIES TIMEOUT 120)
+  # README.md's key-table block is results/accuracy/summary.md's table (scripts/run writes the summary;
+  # scripts/readme-table copies it into the README): fails while the two differ.
+  add_test(NAME readme_table_equals_accuracy_summary
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme-table --check
+                   --readme ${PROJECT_SOURCE_DIR}/README.md
+                   --summary ${PROJECT_SOURCE_DIR}/results/accuracy/summary.md)
+  set_tests_properties(readme_table_equals_accuracy_summary PROPERTIES TIMEOUT 30)
   if(DISKGRAV_MPI)
     # The performance model regenerates from the committed timings (into the build folder).
     add_test(NAME mpi_model_from_committed_timings

@@ -1,16 +1,17 @@
 #!/usr/bin/python3
-"""Key table of the README from results/accuracy/accuracy.json: both solvers head to head at the same
+"""The key accuracy table from results/accuracy/accuracy.json: both solvers head to head at the same
 cell size (the largest n the cylindrical rows reach, on the matched grid), for the disks and the
 kernels/methods a user chooses between (Phi L2, force p90, observed orders, solve seconds), written to
-results/accuracy/summary.md and between the README's accuracy-summary markers.
-Usage: summarize_accuracy.py accuracy.json summary.md README.md"""
+summary.md (atomically) and nowhere else; scripts/readme-table copies it into the README on request.
+Usage: summarize_accuracy.py accuracy.json summary.md"""
 import json
 import math
 import os
-import re
 import sys
 
-src, dst, readme = sys.argv[1:4]
+if len(sys.argv) != 3:
+    sys.exit(__doc__)
+src, dst = sys.argv[1:3]
 doc = json.load(open(src))
 rows = doc["rows"]
 nmax = max(r["n"] for r in rows)
@@ -38,16 +39,9 @@ prov = doc["provenance"]
 caption = (f"Measured by `scripts/run` (`diskgrav accuracy`, accelerations `{doc['config']['accel']}`) at commit "
            f"`{prov['git_commit'][:12]}` on {prov['cpu_model']}, {prov['threads']} threads; both solvers at the same cell "
            f"size h = 2 extent / {nmax} (cylindrical: the matched grid nr x nphi x nz, a cold start; `o2`/`o8`: the "
-           f"multipole order of its boundary); orders from n = {nmax // 2}. Full table: [results/accuracy/accuracy.md](results/accuracy/accuracy.md).")
+           f"multipole order of its boundary); orders from n = {nmax // 2}. Full table: [accuracy.md](accuracy.md).")
 table = caption + "\n\n" + "\n".join(lines) + "\n"
 with open(dst + ".tmp", "w") as f:
     f.write("# Key accuracy table\n\n" + table)
 os.replace(dst + ".tmp", dst)
 
-text = open(readme).read()
-new = re.sub(r"(<!-- accuracy-summary:begin -->\n).*?(<!-- accuracy-summary:end -->)",
-             lambda m: m.group(1) + table + m.group(2), text, flags=re.S)
-if new != text:
-    with open(readme + ".tmp", "w") as f:
-        f.write(new)
-    os.replace(readme + ".tmp", readme)
