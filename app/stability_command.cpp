@@ -11,7 +11,9 @@
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/provenance.hpp"
-#include "diskgrav/stability.hpp"
+#include "diskgrav/boundary_study.hpp"
+#include "diskgrav/omega_study.hpp"
+#include "diskgrav/warm_start_study.hpp"
 
 namespace diskgrav {
 

@@ -2,10 +2,26 @@
 # stability harnesses (diskgrav::validation).
 
 diskgrav_library(diskgrav_validation validation
+  src/gauss_rule.cpp
+  src/special_functions.cpp
+  src/radial_profile.cpp
+  src/profile_cubature.cpp
+  src/composed_disk.cpp
+  src/disk_registry.cpp
+  src/rotated_disk.cpp
   src/analytic_disk.cpp
   src/direct_sum.cpp
+  src/reference.cpp
+  src/warm_start.cpp
   src/accuracy.cpp
-  src/stability.cpp
+  src/study_support.cpp
+  src/study_cylinder.cpp
+  src/omega_study.cpp
+  src/warm_start_cases.cpp
+  src/warm_start_run.cpp
+  src/warm_start_study.cpp
+  src/direct_sum_boundary.cpp
+  src/boundary_study.cpp
 )
 target_link_libraries(diskgrav_validation PUBLIC diskgrav_solvers nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 

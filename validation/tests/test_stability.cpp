@@ -7,7 +7,9 @@
 #include <string>
 
 #include "diskgrav/error.hpp"
-#include "diskgrav/stability.hpp"
+#include "diskgrav/boundary_study.hpp"
+#include "diskgrav/omega_study.hpp"
+#include "diskgrav/warm_start_study.hpp"
 
 namespace diskgrav {
 namespace {

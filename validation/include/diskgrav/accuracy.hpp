@@ -1,5 +1,5 @@
 // The accuracy harness: a solver against an analytic disk's exact potential and acceleration on the
-// same cells, error statistics, observed orders between resolutions, and the result table.
+// same cells (reference.hpp), error statistics, observed orders between resolutions, and the result table.
 #pragma once
 #include <functional>
 #include <memory>
@@ -11,42 +11,15 @@
 #include "diskgrav/analytic_disk.hpp"
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/reference.hpp"
 
 namespace diskgrav {
-
-struct ErrorStats {
-  double phi_l2 = 0;   // ||Phi - Phi_exact||_2 / ||Phi_exact||_2 over all cells
-  double phi_max = 0;  // max |Phi - Phi_exact| / max |Phi_exact|
-  // |g - g_exact| / |g_exact| over the cells inside the disk (sigma > 0 at the centre; for infinite
-  // disks, also within half the extent of the origin, away from their truncation at the grid edge).
-  double g_p50 = 0, g_p90 = 0, g_p99 = 0, g_max = 0;
-  std::size_t force_cells = 0;
-};
-
-// The exact answer on a grid's cells, with the density in both samplings.
-struct Reference {
-  std::vector<double> phi;
-  std::vector<Vec2> g;
-  std::vector<char> in_disk;            // the cells the force statistics cover (ErrorStats)
-  std::vector<double> sigma_point, sigma_average;
-};
-
-// For the `softened` kernel the reference is the disk seen at height eps, Phi(x, y, eps) (disks with
-// phi3d only; g by a fourth-order difference of it); otherwise the in-plane Phi and g.
-Reference reference_on(const AnalyticDisk& disk, const CartesianGrid& grid, double softening = 0);
-// On a cylindrical plane grid: g as (g_r, g_phi), densities as sector averages (point values too);
-// infinite disks are cut at r = extent (the Cartesian grid cuts them at its square).
-Reference reference_on(const AnalyticDisk& disk, const CylindricalGrid& grid);
 
 // "Matched" resolution (issue 3): the cylinder for a disk that the n x n Cartesian grid resolves has
 // hr = h = 2 extent / n, radius 2 r_disk (the paper's cylinder: twice the disk radius; r_disk the
 // support radius, or the extent for infinite disks), nphi the power of two nearest to
 // 2 pi r_disk / h, so the azimuthal spacing at the disk's rim lies within a factor sqrt(2) of h.
 CylindricalGrid matched_cylinder(const AnalyticDisk& disk, int n);
-bool has_reference(const AnalyticDisk& disk, KernelKind kernel);
-
-ErrorStats measure_errors(std::span<const double> phi, std::span<const double> gx,
-                          std::span<const double> gy, const Reference& ref);
 
 // How the harness runs distributed (diskgrav accuracy under mpirun; docs/mpi.md), as hooks so that this
 // library stays free of MPI. Empty: serial. The reference and the density are computed whole on every
