@@ -27,7 +27,9 @@ target_link_libraries(diskgrav_validation PUBLIC diskgrav_solvers nlohmann_json:
 
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(validation_tests
-    SOURCES tests/test_analytic_disk.cpp tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp tests/test_stability.cpp
+    SOURCES tests/analytic_test_support.cpp tests/test_analytic_potential.cpp tests/test_analytic_mass.cpp
+            tests/test_cell_average.cpp tests/test_sector_average.cpp tests/test_disk_catalogue.cpp
+            tests/test_kernel_orders.cpp tests/test_solver_agreement.cpp tests/test_stability.cpp
             tests/test_accuracy_warm.cpp
     LIBS diskgrav_validation diskgrav_solvers)
   target_compile_definitions(validation_tests PRIVATE DISKGRAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
