@@ -134,7 +134,7 @@ AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGr
 }
 
 // The warm rows of one multipole order: per budget, the converged solution of the density (`ref`'s) is
-// the previous step (stability.hpp's prime_warm_start: the direct method, the limit of SOR to the
+// the previous step (warm_start.hpp's prime_warm_start: the direct method, the limit of SOR to the
 // tolerance), the density turned by cfg.warm_rotation (`turned`'s) is loaded and SOR runs exactly
 // `budget` sweeps per harmonic from it. Errors against the turned disk's reference, time the SOR solve.
 std::vector<AccuracyRow> warm_rows(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
@@ -152,14 +152,9 @@ std::vector<AccuracyRow> warm_rows(const AnalyticDisk& disk, int n, const Cylind
   return rows;
 }
 
-}  // namespace
-
-std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
-                                      const std::function<void(const AccuracyRow&)>& progress) {
-  std::vector<KernelSpec> kernels;
-  for (const auto& k : cfg.kernels) kernels.push_back(parse_kernel(k, cfg.softening));
-  std::vector<SolveMethod> methods;
-  for (const auto& m : cfg.methods) methods.push_back(parse_solve_method(m));
+// The disks of the configuration; InputError for one without an exact potential, and for a resolution,
+// warm budget or warm rotation that cannot run.
+std::vector<std::unique_ptr<AnalyticDisk>> checked_disks(const AccuracyConfig& cfg) {
   std::vector<std::unique_ptr<AnalyticDisk>> disks;
   for (const auto& d : cfg.disks) {
     disks.push_back(make_disk(d));
@@ -171,6 +166,18 @@ std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
   for (long b : cfg.warm_iterations)
     if (b < 1) throw InputError("warm budget " + std::to_string(b) + " must be at least 1 sweep");
   if (!std::isfinite(cfg.warm_rotation)) throw InputError("the warm rotation must be finite");
+  return disks;
+}
+
+}  // namespace
+
+std::vector<AccuracyRow> run_accuracy(const AccuracyConfig& cfg,
+                                      const std::function<void(const AccuracyRow&)>& progress) {
+  std::vector<KernelSpec> kernels;
+  for (const auto& k : cfg.kernels) kernels.push_back(parse_kernel(k, cfg.softening));
+  std::vector<SolveMethod> methods;
+  for (const auto& m : cfg.methods) methods.push_back(parse_solve_method(m));
+  const std::vector<std::unique_ptr<AnalyticDisk>> disks = checked_disks(cfg);
   std::vector<AccuracyRow> rows;
   std::map<std::pair<int, Precision>, double> pair_seconds;
   auto finish = [&](AccuracyRow row, const AnalyticDisk& disk) {

@@ -2,21 +2,11 @@
 // harness's square misses.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
-#include <random>
 #include <string>
-#include <thread>
-#include <tuple>
-#include <vector>
 
 #include "analytic_test_support.hpp"
 #include "diskgrav/analytic_disk.hpp"
-#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 namespace {
@@ -74,7 +64,6 @@ TEST(AnalyticDiskMass, CompactDisksLoseNothingOutsideTheSquare) {
   EXPECT_NEAR(make_disk("exponential")->mass_outside_extent(), expected, 1e-10 * expected);
   EXPECT_LT(expected, 21 * std::exp(-20.0));  // less than beyond the inscribed circle
 }
-
 
 }  // namespace
 }  // namespace diskgrav

@@ -5,20 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
-#include <random>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
 #include "analytic_test_support.hpp"
 #include "diskgrav/analytic_disk.hpp"
-#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 namespace {
@@ -139,7 +132,6 @@ TEST(AnalyticDiskPotential, UnavailablePotentialsThrowLogicError) {
     EXPECT_NE(std::string(e.what()).find("phi3d not available for gaussian"), std::string::npos) << e.what();
   }
 }
-
 
 }  // namespace
 }  // namespace diskgrav

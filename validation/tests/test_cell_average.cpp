@@ -2,21 +2,15 @@
 // brute force and concurrency, and of the base class's default cubature.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
 #include <random>
 #include <string>
 #include <thread>
-#include <tuple>
 #include <vector>
 
 #include "analytic_test_support.hpp"
 #include "diskgrav/analytic_disk.hpp"
-#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 namespace {
@@ -164,7 +158,6 @@ TEST(CellAverage, BaseClassDefaultCubatureIntegratesASmoothDisk) {
   EXPECT_NEAR(disk.sector_average(0, 0.2, 0, 2 * kPi), 0.01 * (1 - std::exp(-2.0)) / (0.5 * 0.04), 1e-12);
   EXPECT_THROW((void)disk.phi3d(0, 0, 0.1), std::logic_error);
 }
-
 
 }  // namespace
 }  // namespace diskgrav

@@ -1,16 +1,8 @@
 // Tests of the catalogue of named disks: canonical parameters and the error for an unknown name.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
-#include <random>
 #include <string>
-#include <thread>
-#include <tuple>
 #include <vector>
 
 #include "analytic_test_support.hpp"
@@ -62,7 +54,6 @@ TEST(DiskCatalogue, UnknownNameThrowsInputErrorListingTheKnownNames) {
     for (const std::string& n : disk_names()) EXPECT_NE(what.find(n), std::string::npos) << what;
   }
 }
-
 
 }  // namespace
 }  // namespace diskgrav

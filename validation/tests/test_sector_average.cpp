@@ -3,20 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
-#include <random>
-#include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
 #include "analytic_test_support.hpp"
 #include "diskgrav/analytic_disk.hpp"
-#include "diskgrav/error.hpp"
 
 namespace diskgrav {
 namespace {
@@ -82,7 +74,6 @@ TEST(SectorAverage, OffCentreClumpMatchesTensorGaussInRadiusAndAngle) {
   const double expected = sum / (0.5 * (pb - pa) * (rb * rb - ra * ra));
   EXPECT_NEAR(disk->sector_average(ra, rb, pa, pb), expected, 1e-12 * expected);
 }
-
 
 }  // namespace
 }  // namespace diskgrav
