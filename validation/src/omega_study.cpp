@@ -15,7 +15,6 @@
 namespace diskgrav {
 
 using study::Clock;
-using study::cylinder_json;
 using study::domain_json;
 using study::number;
 using study::require_at_least;
@@ -190,7 +189,7 @@ nlohmann::json to_json(const OmegaStudy& s) {
           {"disk", c.disk},
           {"disk_description", s.disk_description},
           {"config",
-           {{"cylinder", cylinder_json(c.cylinder)},
+           {{"cylinder", to_json(c.cylinder)},
             {"harmonics", c.harmonics},
             {"tol", c.tol},
             {"max_iter", c.max_iter},

@@ -1,5 +1,7 @@
-// The cylinder of the omega and warm-start studies (study_cylinder.hpp).
+// The cylinder of the omega and warm-start studies and its JSON (study_cylinder.hpp).
 #include "diskgrav/study_cylinder.hpp"
+
+#include <string>
 
 #include "study_support.hpp"
 
@@ -20,6 +22,14 @@ void StudyCylinder::validate() const {
   require_at_least("nphi", nphi, 4);
   require_positive("radius", radius);
   require_at_least("threads", threads, 0);
+}
+
+nlohmann::json to_json(const StudyCylinder& c) {
+  return {{"nr", c.nr},
+          {"nphi", c.nphi},
+          {"radius", c.radius},
+          {"threads", c.threads},
+          {"planner", std::string(planner_name(c.planner))}};
 }
 
 }  // namespace diskgrav

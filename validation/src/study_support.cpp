@@ -7,7 +7,6 @@
 #include <string>
 
 #include "diskgrav/error.hpp"
-#include "diskgrav/fftw.hpp"
 
 namespace diskgrav::study {
 
@@ -29,14 +28,6 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 nlohmann::json domain_json(const CylinderDomain& d) {
   return {{"nr", d.plane.nr}, {"nphi", d.plane.nphi},       {"nz", d.nz},       {"hr", d.plane.hr},
           {"hz", d.hz},       {"radius", d.plane.radius()}, {"zmax", d.zmax()}, {"harmonics", d.plane.nphi / 2 + 1}};
-}
-
-nlohmann::json cylinder_json(const StudyCylinder& c) {
-  return {{"nr", c.nr},
-          {"nphi", c.nphi},
-          {"radius", c.radius},
-          {"threads", c.threads},
-          {"planner", std::string(planner_name(c.planner))}};
 }
 
 nlohmann::json plane_error_json(const PlaneError& e) { return {{"l2", number(e.l2)}, {"max", number(e.max)}}; }

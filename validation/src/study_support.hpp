@@ -1,5 +1,5 @@
 // What the `diskgrav stability` studies share: input checks, wall-clock timing, and the JSON of
-// their grids and errors.
+// their solver domains and errors.
 #pragma once
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -8,7 +8,6 @@
 
 #include "diskgrav/multipole_boundary.hpp"
 #include "diskgrav/reference.hpp"
-#include "diskgrav/study_cylinder.hpp"
 
 namespace diskgrav::study {
 
@@ -24,7 +23,6 @@ std::vector<double> copy_of(std::span<const double> s);
 // NaN (no value) as JSON null, so that no output file holds a NaN.
 nlohmann::json number(double v);
 nlohmann::json domain_json(const CylinderDomain& d);
-nlohmann::json cylinder_json(const StudyCylinder& c);
 nlohmann::json plane_error_json(const PlaneError& e);
 
 }  // namespace diskgrav::study

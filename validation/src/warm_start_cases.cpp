@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "diskgrav/error.hpp"
-#include "diskgrav/warm_start_study.hpp"
 
 namespace diskgrav {
 
-std::vector<std::string> warm_start_case_names() { return {"rotate-cell", "rotate-0.01", "grow-clump", "new-clumps"}; }
-
 namespace study {
+
+std::vector<std::string> case_names() { return {"rotate-cell", "rotate-0.01", "grow-clump", "new-clumps"}; }
+
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -185,7 +185,7 @@ Change make_change(const std::string& name, const AnalyticDisk& clumps, const An
     c.after = std::make_unique<ChangedDisk>(name + ":after", clumps, 0.0, unit, std::span(new_clumps));
   } else {
     std::string known;
-    for (const auto& n : warm_start_case_names()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& n : case_names()) known += (known.empty() ? "" : ", ") + n;
     throw InputError("unknown warm-start case '" + name + "' (known: " + known + ")");
   }
   return c;

@@ -20,7 +20,6 @@ namespace diskgrav {
 using study::Change;
 using study::Clock;
 using study::copy_of;
-using study::cylinder_json;
 using study::domain_json;
 using study::make_change;
 using study::number;
@@ -48,6 +47,8 @@ void WarmStartConfig::validate() const {
       throw InputError("unknown warm-start case '" + c + "' (known: " + list + ")");
     }
 }
+
+std::vector<std::string> warm_start_case_names() { return study::case_names(); }
 
 namespace {
 
@@ -175,7 +176,7 @@ nlohmann::json to_json(const WarmStartStudy& s) {
   return {{"study", "warm-start"},
           {"grid", domain_json(s.domain)},
           {"config",
-           {{"cylinder", cylinder_json(c.cylinder)},
+           {{"cylinder", to_json(c.cylinder)},
             {"multipole_order", c.multipole_order},
             {"budgets", c.budgets},
             {"curve_sweeps", c.curve_sweeps},

@@ -1,5 +1,7 @@
 // The cylinder of the `diskgrav stability` omega and warm-start studies (docs/stability.md).
 #pragma once
+#include <nlohmann/json.hpp>
+
 #include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/fftw.hpp"
 
@@ -19,5 +21,8 @@ struct StudyCylinder {
   // InputError for a non-positive or too small size, radius or thread count.
   void validate() const;
 };
+
+// Its configuration: nr, nphi, radius, threads, planner.
+nlohmann::json to_json(const StudyCylinder& c);
 
 }  // namespace diskgrav
