@@ -10,7 +10,13 @@ diskgrav_library(diskgrav_solvers solvers
   src/harmonic_exchange.cpp
   src/cylindrical_cic.cpp
   src/multipole_boundary.cpp
+  src/harmonic_lines.cpp
+  src/omega_estimate.cpp
+  src/direct_harmonic_solve.cpp
+  src/cylindrical_differences.cpp
   src/cylindrical_solver.cpp
+  src/cylindrical_harmonics.cpp
+  src/cylindrical_load_readback.cpp
   src/memory.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
@@ -28,7 +34,8 @@ endif()
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(solvers_tests
     SOURCES tests/test_green_kernel.cpp tests/test_cartesian_solver.cpp tests/test_cloud_in_cell.cpp
-            tests/test_cylindrical_solver.cpp
+            tests/test_cylindrical_accuracy.cpp tests/test_cylindrical_iteration.cpp
+            tests/test_multipole_boundary.cpp tests/test_cylindrical_cic.cpp tests/test_cylindrical_input.cpp
     LIBS diskgrav_solvers diskgrav_validation)
   # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else.
   diskgrav_add_gtest(solvers_alloc_tests

@@ -21,6 +21,12 @@
 
 namespace diskgrav {
 
+// The per-harmonic algebra, internal to the solver (solvers/src: harmonic_lines.hpp,
+// direct_harmonic_solve.hpp).
+struct LineCoefficients;
+class HarmonicSystem;
+class DirectHarmonicSolve;
+
 enum class SolveMethod {
   sor,     // block SOR, radial lines solved exactly, over-relaxed (the paper's method)
   direct,  // the same discrete equations solved exactly: DCT-IV in z, one tridiagonal solve in r per mode
@@ -153,14 +159,22 @@ class CylindricalSolver final : public GravitySolver {
   void interpolate(std::span<const Vec2> points, std::span<double> phi, std::span<Vec2> g) const override;
 
  private:
-  struct Harmonic;  // one harmonic's line matrices and solution, defined in the .cpp
-  struct Scratch;   // per-thread work space
+  struct Harmonic;  // one harmonic's line matrices and solution (solvers/src/cylindrical_harmonic.hpp)
+  struct Scratch;   // per-thread work space (there too)
 
+  // Steps of the construction.
+  void validate_options() const;
+  void allocate_fields();
+  void build_harmonics();
+  void assign_owners();
+  void allocate_scratch();
+  void plan_transforms();
   void finish_load();
   // Steps of a solve.
   void transform_density();
   void set_boundary_values();
-  void prepare_sources();  // the two above plus the source norms, once per load
+  void measure_sources();  // every harmonic's ||b_m||^2, part of set_boundary_values()
+  void prepare_sources();  // the two above, once per load
   void solve_harmonics();
   void plane_spectrum(double z);
   void inverse_transform(double* out);
@@ -168,20 +182,13 @@ class CylindricalSolver final : public GravitySolver {
   void share_statuses();  // with an exchange: every harmonic's status on every process
   double harmonic_cost(const Harmonic& h) const;
   // One harmonic.
+  HarmonicSystem system(const Harmonic& h) const;
   void solve_one(Harmonic& h, Scratch& s);
   void start(Harmonic& h);
   void sor(Harmonic& h, Scratch& s);
+  void direct(Harmonic& h, Scratch& s);
   void record(Harmonic& h, long iterations, double residual2) const;
   double harmonic_tolerance() const;
-  void direct(Harmonic& h, Scratch& s);
-  void dct4(Scratch& s) const;
-  double sweep(Harmonic& h, bool residual, Scratch& s) const;
-  double residual2(const Harmonic& h, Scratch& s) const;
-  void line_rhs(const Harmonic& h, int j, const double* x, double* f) const;
-  double line_residual2(const Harmonic& h, int j, double* f) const;
-  void factorise(const double* diag, double* inv, double* g) const;
-  void thomas_solve(const double* inv, const double* g, double* f) const;
-  void estimate_omega(Harmonic& h) const;
   void require_harmonic(int m) const;  // InputError outside 0 .. nphi/2
 
   CylinderDomain domain_;
@@ -189,9 +196,9 @@ class CylindricalSolver final : public GravitySolver {
   SolveControl control_;
   int threads_ = 1;
   int nharm_ = 0;
-  // Coefficients of the flux-balance equations shared by every harmonic (see the .cpp).
-  std::vector<double> a_in_, a_out_, c_, inv_r_, src_, cos_phi_, sin_phi_;
-  std::vector<double> twiddle_in_, twiddle_out_;  // the DCT-IV's nz/2 complex twiddles t1, t2
+  std::unique_ptr<const LineCoefficients> coefficients_;  // of the flux-balance equations, every harmonic's
+  std::unique_ptr<const DirectHarmonicSolve> direct_;      // the direct method's DCT-IV twiddles
+  std::vector<double> cos_phi_, sin_phi_;                  // of the cell centres
   std::vector<Harmonic> harmonics_;
   std::vector<int> owner_;             // process solving each harmonic (all 0 without an exchange)
   int part_ = 0;                       // this process
