@@ -26,7 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from results_io import ROOT, git_commit, write_atomically  # noqa: E402
+from dgplot.files import ROOT, git_commit, write_atomically  # noqa: E402
 
 FORCE = "g_p90"
 FORCE_TEXT = ("g_p90: the 90th percentile of |g - g_exact| / |g_exact| over the cells inside the disk "

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Figures of the SPH runs (issue 4), read from the HDF5 snapshots and diagnostics.json of each run folder.
+"""Figures of the SPH runs (issue 4), read from the HDF5 snapshots and the series of each run folder
+(a fresh run's diagnostics.json or a study's compact runs/ID/series.h5, dgplot.manifest).
 One command per chart:
 
   plot_sph.py fig1 PNG RUN...    PNG: log10 sigma maps at t = 5, 7.5, 8.75, 10, one row per run (like the
@@ -17,14 +18,15 @@ One command per chart:
                                  (fit window fixed below) against the local WKB estimates; OUT/sor_cost.png:
                                  cylindrical runs' SOR sweeps and residual per step against clumps
 """
-import hashlib, json, math, os, sys
+import json, math, os, sys
 
-import h5py
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from results_io import write_atomically
+from dgplot.files import write_atomically
+from dgplot.scene import grid_step, label, local_state, record_at, scene_sha256, scene_value, seed_of
+from dgplot.snapshots import load_run, sigma_map
 
 FIG1_TIMES = [5.0, 7.5, 8.75, 10.0]
 MAP_PIXELS = 300   # fig1 map cache resolution (a panel of fig1.png is about 300 pixels wide)
@@ -32,78 +34,6 @@ FIG2_TIME = 5.0
 # Growth fit window, fixed before the runs: amplitudes between t = 1 and t = 4 (after the start-up
 # transient, before the rings saturate by t = 5 in the paper).
 FIT_WINDOW = (1.0, 4.0)
-
-
-def load_run(d):
-    s = json.load(open(os.path.join(d, "diagnostics.json")))
-    snaps = {}
-    for n in sorted(os.listdir(d)):
-        if n.startswith("snapshot_") and n.endswith(".h5"):
-            with h5py.File(os.path.join(d, n)) as f:
-                snaps[round(float(f.attrs["time"]), 6)] = os.path.join(d, n)
-    return s, snaps
-
-
-def grid_step(series):
-    """The run's grid step: the Cartesian cell or the cylinder's hr (None without gravity)."""
-    if series["solver"] not in ("cartesian", "cylindrical"):
-        return None
-    return scene_value(series, "gravity.cell" if series["solver"] == "cartesian" else "gravity.hr")
-
-
-def label(series, particles):
-    h = grid_step(series)
-    return f"{series['scene']} ({series['solver']} h={h}, N={particles})"
-
-
-def scene_sha256(series):
-    """The run's provenance hash: SHA-256 of its merged scene TOML."""
-    return hashlib.sha256(series["scene_toml"].encode()).hexdigest()
-
-
-def record_at(series, t):
-    best = min(series["records"], key=lambda r: abs(r["time"] - t))
-    return best if abs(best["time"] - t) < 1e-6 else None
-
-
-def sigma_map(path, extent=2.3, n=400):
-    """log10 sigma on an n x n image: particle mass per pixel, smoothed by a Gaussian of the median
-    smoothing length's scale (the SPH kernel's standard deviation is about h / 3)."""
-    from scipy.ndimage import gaussian_filter
-    with h5py.File(path) as f:
-        x, y, m, h = f["x"][:], f["y"][:], f["m"][:], f["h"][:]
-    px = 2 * extent / n
-    w, _, _ = np.histogram2d(x, y, bins=n, range=[[-extent, extent], [-extent, extent]], weights=m)
-    sig = gaussian_filter(w / px ** 2, sigma=max(np.median(h) / 3 / px, 0.5))
-    with np.errstate(divide="ignore"):
-        return np.log10(sig.T)
-
-
-_REQUIRED = object()
-
-
-def scene_value(series, key, default=_REQUIRED):
-    """A scene value of the run (its merged scene TOML), key as "section.leaf"; `default` for runs made
-    before the key existed."""
-    import tomllib
-    section, leaf = key.split(".")
-    table = tomllib.loads(series["scene_toml"])[section]
-    return table[leaf] if default is _REQUIRED else table.get(leaf, default)
-
-
-def local_state(series, c, rec=None):
-    """sigma, kappa^2 and T at radius c from a record (default t = 0): kappa^2 = (1/r^3) d(j^2)/dr,
-    j = r v_phi, from a straight-line fit of j^2 within +-0.15 of c (bins without particles left out);
-    sigma the unperturbed Maclaurin profile, T the record's."""
-    rec = rec or series["records"][0]
-    r = np.array(series["axes"]["r"])
-    sig = np.array(series["axes"]["sigma_unperturbed"])
-    vphi = np.array(rec["vphi_r"])
-    T = np.array(rec["temperature_r"])
-    sel = (vphi > 0) & (abs(r - c) < 0.15)
-    slope = np.polyfit(r[sel], (r[sel] * vphi[sel]) ** 2, 1)[0]
-    k = int(np.argmin(abs(r - c)))
-    return {"r": c, "sigma": float(sig[k]), "kappa2": float(slope / c ** 3), "T": float(np.mean(T[sel]))}
 
 
 def wkb_rates(series):
@@ -136,10 +66,6 @@ def fit_growth(series):
         else:
             rates.append(None)
     return rates
-
-
-def seed_of(series):
-    return scene_value(series, "particles.seed")
 
 
 def panel_stats(series, t, log_sigma):

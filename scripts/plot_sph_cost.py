@@ -12,9 +12,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import scene_sha256  # noqa: E402
-from results_io import git_commit, write_atomically  # noqa: E402
+from dgplot.files import git_commit, write_atomically  # noqa: E402
+from dgplot.manifest import load_series  # noqa: E402
+from dgplot.scene import scene_sha256  # noqa: E402
 
 # The run phases, grouped as the table shows them (integrate: time step, kicks and drift).
 GROUPS = [("density", ["density"]), ("viscosity switch", ["viscosity-switch"]), ("hydro forces", ["hydro-forces"]),
@@ -24,8 +24,7 @@ GROUPS = [("density", ["density"]), ("viscosity switch", ["viscosity-switch"]), 
 
 
 def run_row(path):
-    with open(os.path.join(path, "diagnostics.json")) as f:
-        s = json.load(f)
+    s, name = load_series(path)
     piece = s["timing"][-1]
     steps = piece["last_step"] - piece["first_step"]
     if steps <= 0:
@@ -33,7 +32,7 @@ def run_row(path):
     per_step = {g: sum(piece["phases"].get(k, 0.0) for k in keys) / steps for g, keys in GROUPS}
     # The wall time of the steps: the piece less its outputs (the t = 0 snapshot and record).
     stepping = piece["wall_seconds"] - piece["phases"].get("output", 0.0)
-    return {"run": os.path.basename(path.rstrip("/")), "scene": s["scene"], "solver": s["solver"],
+    return {"run": name, "scene": s["scene"], "solver": s["solver"],
             "particles": s["records"][0]["particles"], "threads": piece["threads"], "steps": steps,
             "seconds_per_step": stepping / steps, "per_step": per_step,
             "other_per_step": stepping / steps - sum(per_step.values()),

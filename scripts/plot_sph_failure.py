@@ -41,8 +41,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from scipy.spatial import cKDTree
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, load_run, record_at, scene_sha256, sigma_map  # noqa: E402
+from dgplot.manifest import load_series
+from dgplot.scene import grid_step, record_at, scene_sha256
+from dgplot.snapshots import sigma_map, snapshot_index
 
 TIMES = [5.0, 7.5, 10.0]
 R_FOURIER = 1.8     # radial bins (and particles) inside this radius enter m4 and pairing
@@ -92,12 +93,12 @@ def jeans_length(series):
 
 
 def analyse(d):
-    s, snaps = load_run(d)
+    (s, name), snaps = load_series(d), snapshot_index(d)
     r0 = s["records"][0]
     cell = grid_step(s)
     lam = jeans_length(s)
     first = next((r["time"] for r in s["records"] if r["clumps"] > 0), None)
-    run = {"name": os.path.basename(os.path.normpath(d)), "scene": s["scene"], "solver": s["solver"],
+    run = {"name": name, "scene": s["scene"], "solver": s["solver"],
            "cell": cell, "particles": r0["particles"], "jeans_length": lam,
            "cells_per_jeans": lam / cell,
            "jeans_cells_t0": r0["jeans_cells"], "h_sph_median_t0": r0["smoothing_support"]["median"],

@@ -15,21 +15,22 @@ Per run (one per grid), from diagnostics.json:
               velocity dispersion about the mean flow over c, and the angular momentum the forces and
               the random motions carry outwards as alphas (a last table in hot_disk.md, transport.png)
 
-Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png (and OUT/transport.png) and copies each run's diagnostics.json to
-OUT/runs/NAME/ (the series the figure is drawn from; OUT/runs/* as RUN_DIRs redraws from those).
+Writes OUT/hot_disk.json, OUT/hot_disk.md, OUT/hot_disk.png (and OUT/transport.png). A RUN_DIR is a fresh
+run's folder (diagnostics.json) or a study's compact OUT/runs/ID (series.h5, entered by
+scripts/import_series.py; the tables name the run by the manifest's descriptive name).
 
 Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import itertools, json, math, os, shutil, sys
+import itertools, json, math, os, sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, local_state, scene_sha256, scene_value  # noqa: E402
-from results_io import git_commit, write_atomically  # noqa: E402
+from dgplot.files import git_commit, write_atomically
+from dgplot.manifest import load_series
+from dgplot.scene import grid_step, local_state, scene_sha256, scene_value
 
 BOUND = 0.05                 # "within a few percent": the CTest's bound, over [0.5, 1.6]
 RANGES = {"inner": (0.5, 1.6), "wide": (0.3, 1.8)}
@@ -172,12 +173,12 @@ def transport(series):
 
 
 def analyse(d):
-    s = json.load(open(os.path.join(d, "diagnostics.json")))
+    s, name = load_series(d)
     recs = s["records"]
     first, last = recs[0], recs[-1]
     m0 = first["mass"]["total"]
     return {
-        "name": os.path.basename(os.path.normpath(d)),
+        "name": name,
         "solver": s["solver"],
         "h": grid_step(s),
         "temperature_exponent": scene_value(s, "disk.temperature_exponent", 1.0),  # runs before the key: 1
@@ -220,7 +221,6 @@ def analyse(d):
         "transport": transport(s),
         "scene_sha256": scene_sha256(s),
         "run_git_commit": s["provenance"].get("git_commit"),
-        "_series": d,
     }
 
 
@@ -386,12 +386,6 @@ def main():
     if any(r["transport"] for r in rows):
         transport_chart(out, rows, run_labels(rows))
     write_atomically(os.path.join(out, "hot_disk.md"), table(rows))
-    for r in rows:
-        dest = os.path.join(out, "runs", r["name"])
-        os.makedirs(dest, exist_ok=True)
-        src = os.path.join(r.pop("_series"), "diagnostics.json")
-        if os.path.abspath(os.path.dirname(src)) != os.path.abspath(dest):  # redrawn from the copies: kept
-            shutil.copy(src, dest)
     write_atomically(os.path.join(out, "hot_disk.json"),
                      json.dumps({"git_commit": git_commit(), "bound": BOUND, "runs": rows}, indent=1))
 

@@ -27,9 +27,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sph import grid_step, local_state, scene_sha256, scene_value  # noqa: E402
-from sph_response import response  # noqa: E402
+from dgplot.manifest import load_series
+from dgplot.scene import grid_step, local_state, scene_sha256, scene_value
+from sph_response import response
 
 RESOLVED_CELLS = 8   # the "resolved": at least 8 cells per wavelength
 TOLERANCE = 0.20     # relative agreement of the growth rate required there
@@ -140,7 +140,7 @@ def analyse(exe, s, ref):
 def main():
     exe, out, dirs = sys.argv[1], sys.argv[2], sys.argv[3:]
     os.makedirs(out, exist_ok=True)
-    runs = [json.load(open(os.path.join(d, "diagnostics.json"))) for d in dirs]
+    runs = [load_series(d)[0] for d in dirs]
     refs = {key(s): s for s in runs if scene_value(s, "wave.amplitude") == 0}
     rows, curves = [], []
     for s in runs:
