@@ -9,7 +9,13 @@ if(DISKGRAV_TESTS)
   add_test(NAME plot_pareto_on_known_rows
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/plot_pareto_test.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/plot_pareto.py)
-  set_tests_properties(scipy_fftconvolve_equals_cartesian_paper plot_pareto_on_known_rows PROPERTIES TIMEOUT 120)
+  # scripts/import_series.py and dgplot: a hand-made diagnostics.json into series.h5 and the manifest and back
+  # (float64 exact, float32 within 2^-24, the stated thinning), and a tampered series.h5 fails its sha256.
+  add_test(NAME series_h5_round_trip_and_manifest_sha256
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/series_round_trip_test.py ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(series_h5_round_trip_and_manifest_sha256 PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties(scipy_fftconvolve_equals_cartesian_paper plot_pareto_on_known_rows
+                       series_h5_round_trip_and_manifest_sha256 PROPERTIES TIMEOUT 120)
   # README.md's key-table block is results/accuracy/summary.md's table (scripts/run writes the summary;
   # scripts/readme-table copies it into the README): fails while the two differ.
   add_test(NAME readme_table_equals_accuracy_summary

@@ -8,9 +8,10 @@ One command per chart:
                                  strongest azimuthal mode, m = 4, Jeans length in cells); maps and table
                                  rows are kept in DIR(PNG)/maps/NAME.npz (label, scene hash, commit), and a
                                  RUN whose snapshots are gone is drawn from there
-  plot_sph.py fig2 OUT RUN...    OUT/fig2.png: azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma 0..0.25;
+  plot_sph.py fig2 OUT RUN...    OUT/fig2.png: azimuthally averaged sigma(r) at t = 5 (r 0..2, sigma from 0;
                                  the paper's Fig. 2), the mean over the noise seeds of each configuration
-                                 (scene, grid, particles) with its +-1 standard deviation band;
+                                 (scene, grid, particles) with its +-1 standard deviation band, one panel
+                                 per ring set and particle number;
                                  OUT/fig2.json = {"runs": [{"scene", "solver", "h", "particles", "seed", "r",
                                  "sigma", "ring_amplitude", scene_sha256, git_commit}], "configurations":
                                  [mean and standard deviation of the ring amplitudes]}; OUT/fig2.md the table
@@ -24,6 +25,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from dgplot.charts import colours, panel_grid
 from dgplot.files import write_atomically
 from dgplot.scene import grid_step, label, local_state, record_at, scene_sha256, scene_value, seed_of
 from dgplot.snapshots import load_run, sigma_map
@@ -154,6 +156,31 @@ def spread(e, *configs):
     return "" if any(len(c["seeds"]) < 2 for c in configs) else f" +- {e:.1e}"
 
 
+def fig2_chart(out, curves, axes):
+    """fig2.png: one panel per ring set (rows: balanced, unbalanced) and particle number (columns), in
+    each the grids' mean sigma(r) with the +-1 standard deviation band over seeds and the t = 0 profile
+    (at most four lines a panel; one colour per grid throughout)."""
+    rows = sorted({c["rings_balanced"] for c, *_ in curves}, reverse=True)
+    cols = sorted({c["particles"] for c, *_ in curves})
+    colour = colours(sorted({(c["solver"], c["h"]) for c, *_ in curves}))
+    fig, ax = panel_grid(rows, cols)
+    for c, r, mean, std in curves:
+        a, k, seeds = ax[(c["rings_balanced"], c["particles"])], colour[(c["solver"], c["h"])], len(c["seeds"])
+        a.plot(r, mean, color=k, label=f"{c['solver']} h={c['h']} ({seeds} seed{'s' if seeds > 1 else ''})")
+        a.fill_between(r, mean - std, mean + std, color=k, alpha=0.25, lw=0)
+    for (bal, n), a in ax.items():
+        a.plot(axes["r"], axes["sigma_unperturbed"], "k:", label="t = 0 (Maclaurin)")
+        a.set_title(f"N = {n}, rings {'balanced' if bal else 'unbalanced'}", fontsize=9)
+        a.set_xlim(0, 2); a.set_ylim(bottom=0); a.legend(fontsize=7)
+    for (bal, n), a in ax.items():
+        if bal == rows[-1]:
+            a.set_xlabel("r")
+        if n == cols[0]:
+            a.set_ylabel("sigma")
+    fig.suptitle(f"azimuthally averaged sigma(r) at t = {FIG2_TIME} (band: +-1 std over seeds)", fontsize=10)
+    fig.tight_layout(); fig.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close(fig)
+
+
 def fig2(out, loaded):
     runs, groups = [], {}
     for d, s, snaps in loaded:
@@ -169,28 +196,20 @@ def fig2(out, loaded):
                "git_commit": s["provenance"]["git_commit"]}
         runs.append(run)
         groups.setdefault((run["scene"], run["solver"], run["h"], run["particles"], run["rings_balanced"]), []).append(run)
-    configs = []
-    plt.figure(figsize=(6.5, 4.3))
+    configs, curves = [], []
     for (scene, solver, h, n, bal), members in sorted(groups.items(), key=lambda g: (not g[0][4], g[0][1], g[0][2], g[0][3])):
         sig = np.array([m["sigma"] for m in members])
         amp = np.array([m["ring_amplitude"] for m in members])
         mean, std = sig.mean(axis=0), sig.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(sig.shape[1])
-        r = members[0]["r"]
-        tag = "" if bal else ", rings unbalanced"
-        line, = plt.plot(r, mean, "-" if bal else "--",
-                         label=f"{solver} h={h}, N={n}{tag} ({len(members)} seed{'s' if len(members) > 1 else ''})")
-        plt.fill_between(r, mean - std, mean + std, color=line.get_color(), alpha=0.25, lw=0)
         configs.append({"scene": scene, "solver": solver, "h": h, "particles": n, "rings_balanced": bal,
                         "seeds": [m["seed"] for m in members],
                         "ring_centres": members[0]["ring_centres"],
                         "ring_amplitude_mean": amp.mean(axis=0).tolist(),
                         "ring_amplitude_std": (amp.std(axis=0, ddof=1) if len(members) > 1 else np.zeros(amp.shape[1])).tolist(),
                         "clumps_mean": float(np.mean([m["clumps"] for m in members]))})
+        curves.append((configs[-1], members[0]["r"], mean, std))
     if runs:
-        plt.plot(loaded[0][1]["axes"]["r"], loaded[0][1]["axes"]["sigma_unperturbed"], "k:", label="t = 0 (Maclaurin)")
-    plt.xlim(0, 2); plt.ylim(0, 0.25); plt.xlabel("r"); plt.ylabel("sigma"); plt.legend(fontsize=7)
-    plt.title(f"azimuthally averaged sigma(r) at t = {FIG2_TIME} (band: +-1 std over seeds)", fontsize=9)
-    plt.tight_layout(); plt.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close()
+        fig2_chart(out, curves, loaded[0][1]["axes"])
     write_atomically(os.path.join(out, "fig2.json"),
                      json.dumps({"time": FIG2_TIME, "runs": runs, "configurations": configs}, indent=1))
     lines = ["| configuration | seeds | " + " | ".join(f"ring r = {c}" for c in configs[0]["ring_centres"]) + " |",
@@ -248,45 +267,72 @@ def fig2(out, loaded):
     print("\n".join(lines))
 
 
-def growth(out, loaded):
-    # The paper's cost argument: SOR work of the cylindrical solver against the number of clumps.
-    cyl = [(d, s) for d, s, _ in loaded if s["solver"] == "cylindrical"]
-    if cyl:
-        fig, ax = plt.subplots(figsize=(6, 4))
+def sor_cost_chart(out, cyl):
+    """sor_cost.png, the paper's cost argument: per cylindrical run (one panel each) the SOR residual
+    after each step's sweeps, the sweeps in the last step and the clumps (dashed, right axis)."""
+    fig, axes = plt.subplots(1, len(cyl), figsize=(5.2 * len(cyl), 4), squeeze=False)
+    for ax, s in zip(axes[0], cyl):
+        recs = [r for r in s["records"] if r["step"] > 0]
+        t = [r["time"] for r in recs]
         ax2 = ax.twinx()
-        for d, s in cyl:
-            recs = [r for r in s["records"] if r["step"] > 0]
-            t = [r["time"] for r in recs]
-            mode = f"N={s['records'][0]['particles']} {scene_value(s, 'gravity.mode')}"
-            ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs],
-                        label=f"{mode}: residual after the step's sweeps")
-            ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label=f"{mode}: sweeps in the last step")
-            ax2.plot(t, [r["clumps"] for r in recs], "--", label=f"{mode}: clumps")
+        ax.semilogy(t, [max(r["gravity"].get("residual_last_step", 0), 1e-16) for r in recs],
+                    label="residual after the step's sweeps")
+        ax.semilogy(t, [r["gravity"]["iterations_last_step"] for r in recs], label="sweeps in the last step")
+        ax2.plot(t, [r["clumps"] for r in recs], "k--", label="clumps")
+        ax.set_title(f"N={s['records'][0]['particles']} {scene_value(s, 'gravity.mode')}", fontsize=9)
         ax2.set_ylabel("clumps (sigma > clump_sigma), dashed")
         ax.set_xlabel("t"); ax.legend(fontsize=7, loc="upper left")
-        fig.tight_layout(); fig.savefig(os.path.join(out, "sor_cost.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); fig.savefig(os.path.join(out, "sor_cost.png"), dpi=110); plt.close(fig)
 
+
+def growth_chart(out, curves):
+    """growth.png: the ring amplitudes against time, one panel per ring (rows) and particle number
+    (columns), one line per scene (grid), the fit window shaded."""
+    rows = sorted({c[2] for c in curves})
+    cols = sorted({c[1] for c in curves})
+    colour = colours(sorted({c[0] for c in curves}))
+    fig, ax = panel_grid(rows, cols, width=3.6, height=2.8, sharey=True)
+    for scene, n, ring, t, a, name in curves:
+        ax[(ring, n)].semilogy(t, np.maximum(a, 1e-5), color=colour[scene], label=name)
+    for (ring, n), a in ax.items():
+        a.axvspan(*FIT_WINDOW, color="0.9")
+        a.set_title(f"ring r = {ring}, N = {n}", fontsize=8)
+        if a.lines:
+            a.legend(fontsize=6)
+        if ring == rows[-1]:
+            a.set_xlabel("t")
+        if n == cols[0]:
+            a.set_ylabel("ring amplitude")
+    fig.suptitle("ring amplitude (sigma peak - Maclaurin) against t; shaded: the fit window", fontsize=10)
+    fig.tight_layout(); fig.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close(fig)
+
+
+def growth(out, loaded):
+    cyl = [s for d, s, _ in loaded if s["solver"] == "cylindrical"]
+    if cyl:
+        sor_cost_chart(out, cyl)
     # Ring growth against local WKB estimates.
     result = {"fit_window": FIT_WINDOW, "runs": []}
-    plt.figure(figsize=(6, 4))
+    curves = []
     lines = ["| run | ring r | measured rate | WKB c^2=T | WKB c^2=gamma T | Q (gamma T) | lambda (gamma T) |",
              "|---|---|---|---|---|---|---|"]
     for d, s, snaps in loaded:
         t = [r["time"] for r in s["records"]]
         a = np.array([r["ring_amplitude"] for r in s["records"]])
         rates, wkb = fit_growth(s), wkb_rates(s)
-        name = f"{s['scene']} N={s['records'][0]['particles']} seed {seed_of(s)}"
-        result["runs"].append({"scene": s["scene"], "particles": s["records"][0]["particles"], "seed": seed_of(s),
+        n = s["records"][0]["particles"]
+        name = f"{s['scene']} N={n} seed {seed_of(s)}"
+        result["runs"].append({"scene": s["scene"], "particles": n, "seed": seed_of(s),
                                "measured": rates, "wkb": wkb})
         for k, row in enumerate(wkb):
-            plt.semilogy(t, np.maximum(a[:, k], 1e-5), label=f"{name} r={row['r']}")
+            mode = scene_value(s, "gravity.mode", "budget")
+            curves.append((s["scene"], n, row["r"], t, a[:, k],
+                           s["scene"] + ("" if mode == "budget" else f" ({mode})")))
             m = "-" if rates[k] is None else f"{rates[k]:.2f}"
             lines.append(f"| {name} | {row['r']} | {m} | {row['c2=T']['growth_rate']:.2f} | "
                          f"{row['c2=gamma*T']['growth_rate']:.2f} | {row['c2=gamma*T']['Q']:.2f} | "
                          f"{row['c2=gamma*T']['wavelength']:.2f} |")
-    plt.axvspan(*FIT_WINDOW, color="0.9")
-    plt.xlabel("t"); plt.ylabel("ring amplitude (sigma peak - Maclaurin)"); plt.legend(fontsize=5)
-    plt.tight_layout(); plt.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close()
+    growth_chart(out, curves)
     write_atomically(os.path.join(out, "growth.json"), json.dumps(result, indent=1))
     write_atomically(os.path.join(out, "growth.md"), "\n".join(lines) + "\n")
     print("\n".join(lines))

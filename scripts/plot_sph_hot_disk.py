@@ -21,13 +21,14 @@ scripts/import_series.py; the tables name the run by the manifest's descriptive 
 
 Usage: /usr/bin/python3 scripts/plot_sph_hot_disk.py OUT_DIR RUN_DIR [RUN_DIR ...]
 """
-import itertools, json, math, os, sys
+import json, math, os, sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from dgplot.charts import chunks
 from dgplot.files import git_commit, write_atomically
 from dgplot.manifest import load_series
 from dgplot.scene import grid_step, local_state, scene_sha256, scene_value
@@ -306,29 +307,27 @@ def table(rows):
 
 
 def transport_chart(out, rows, labels):
-    """The particles' velocity dispersion against time at the transport radii, and the two stresses
-    at r = 0.5, for the runs with FlowProfile records."""
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
-    styles = ("-", "--", ":")
-    for k, (r, name) in enumerate(zip(rows, labels)):
-        t = r["transport"]
-        if not t:
-            continue
-        colour = f"C{k % 10}"
-        for x, style in zip(t["radii"], styles):
-            ax[0].semilogy(r["time"], np.maximum(t["dispersion_over_c"][str(x)], 1e-4), style, color=colour,
-                           label=name if style == "-" else None)
-        ax[1].plot(r["time"], t["alpha_force"]["0.5"], "-", color=colour, label=name)
-        ax[2].plot(r["time"], t["alpha_reynolds"]["0.5"], "-", color=colour, label=name)
-    radii = ", ".join(f"{x:g} ({s})" for x, s in zip(TRANSPORT_RADII, ("solid", "dashed", "dotted")))
-    ax[0].set(xlabel="t", ylabel="velocity dispersion / c", title=f"particle disorder at r = {radii}")
-    ax[1].set(xlabel="t", ylabel="alpha_force", title="forces' stress at r = 0.5 (pressure, viscosity, gravity)")
-    ax[2].set(xlabel="t", ylabel="alpha_Reynolds", title="Reynolds stress of the random motions at r = 0.5")
-    for a in ax[1:]:
-        a.axhline(0, color="k", lw=0.6)
-    ax[0].legend(fontsize=7)
+    """The particles' velocity dispersion against time at each transport radius, and the two stresses
+    at r = 0.5, for the runs with FlowProfile records: one row of five panels per MAX_LINES runs."""
+    runs = [(r, name) for r, name in zip(rows, labels) if r["transport"]]
+    groups = chunks(runs)
+    fig, axes = plt.subplots(len(groups), 5, figsize=(22, 4.0 * len(groups)), squeeze=False)
+    for ax, group in zip(axes, groups):
+        for k, (r, name) in enumerate(group):
+            t, colour = r["transport"], f"C{k}"
+            for a, x in zip(ax[:3], TRANSPORT_RADII):
+                a.semilogy(r["time"], np.maximum(t["dispersion_over_c"][str(x)], 1e-4), color=colour, label=name)
+            ax[3].plot(r["time"], t["alpha_force"]["0.5"], "-", color=colour)
+            ax[4].plot(r["time"], t["alpha_reynolds"]["0.5"], "-", color=colour)
+        for a, x in zip(ax[:3], TRANSPORT_RADII):
+            a.set(xlabel="t", ylabel="velocity dispersion / c", title=f"particle disorder at r = {x:g}")
+        ax[3].set(xlabel="t", ylabel="alpha_force", title="forces' stress at r = 0.5")
+        ax[4].set(xlabel="t", ylabel="alpha_Reynolds", title="Reynolds stress (random motions), r = 0.5")
+        for a in ax[3:]:
+            a.axhline(0, color="k", lw=0.6)
+        ax[0].legend(fontsize=6)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "transport.png"), dpi=110)
+    fig.savefig(os.path.join(out, "transport.png"), dpi=90)
     plt.close(fig)
 
 
@@ -341,38 +340,37 @@ def run_labels(rows):
 
 def chart(out, rows):
     """sigma(r) at t = 0 and later, the profile change against time, where sigma has fallen by 5 %
-    (each bin up to r = 1.2 at the first time it has) and the drift of L and E."""
-    legend_rows = -(-len(rows) // 3)  # the legend goes below the panels, three runs a line
-    height = 4.4 + 0.17 * legend_rows
-    fig, ax = plt.subplots(1, 4, figsize=(19, height))
+    (each bin up to r = 1.2 at the first time it has) and the drift of L and E: one row of four panels
+    per MAX_LINES runs (dgplot.charts), the row's runs named in its profile-change panel."""
+    groups = chunks(list(zip(rows, run_labels(rows))))
+    fig, axes = plt.subplots(len(groups), 4, figsize=(19, 4.0 * len(groups)), squeeze=False)
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
-    styles = itertools.cycle(("-", "--", "-.", ":"))
-    labels = run_labels(rows)
-    for k, (r, name) in enumerate(zip(rows, labels)):
-        colour, style = f"C{k % 10}", next(styles)
-        for t, prof in r["profiles"].items():
-            if float(t) in (0.0, r["t_end"]) or (float(t) < r["t_end"] and len(rows) <= 3):
-                ax[0].plot(mid, prof, style, color=colour, alpha=1 if float(t) else 0.35)
-        ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), style, color=colour, label=name)
-        fell = [(b["time"], b["r"]) for b in r["front_5pc"] if b["sign"] == "-" and b["r"] <= 1.2 + 1e-9]
-        if fell:
-            t, rb = zip(*sorted(fell))
-            ax[2].plot(t, rb, style, marker="o", ms=3, color=colour)
-        ax[3].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), style, color=colour)
-        ax[3].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), style, color=colour, alpha=0.4)
-    ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) at t = 0 (faint) and later")
-    ax[1].axhline(100 * BOUND, color="k", lw=0.8)
-    ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0, [0.5, 1.6]")
-    ax[2].set(xlabel="first time the bin's sigma fell by 5 %", ylabel="bin (inner edge), r <= 1.2",
-              title="where sigma has fallen by 5 %")
-    ax[3].set(xlabel="t", title="|dL/L| and |dE/E| (faint), removed amounts included")
-    fig.legend(loc="lower center", ncol=3, fontsize=7, frameon=False)
+    for ax, group in zip(axes, groups):
+        for k, (r, name) in enumerate(group):
+            colour = f"C{k}"
+            for t, prof in r["profiles"].items():
+                if float(t) in (0.0, r["t_end"]) or (float(t) < r["t_end"] and len(rows) <= 3):
+                    ax[0].plot(mid, prof, color=colour, alpha=1 if float(t) else 0.35)
+            ax[1].plot(r["time"], 100 * np.array(r["profile_change"]["inner"]), color=colour, label=name)
+            fell = [(b["time"], b["r"]) for b in r["front_5pc"] if b["sign"] == "-" and b["r"] <= 1.2 + 1e-9]
+            if fell:
+                t, rb = zip(*sorted(fell))
+                ax[2].plot(t, rb, marker="o", ms=3, color=colour)
+            ax[3].semilogy(r["time"], np.maximum(r["dL_over_L"], 1e-12), color=colour)
+            ax[3].semilogy(r["time"], np.maximum(r["dE_over_E"], 1e-12), "--", color=colour, alpha=0.5)
+        ax[0].set(xlabel="r", ylabel="sigma (0.1 bins)", title="sigma(r) at t = 0 (faint) and later")
+        ax[1].axhline(100 * BOUND, color="k", lw=0.8)
+        ax[1].set(xlabel="t", ylabel="max |d sigma / sigma| (%)", title="profile change against t = 0, [0.5, 1.6]")
+        ax[2].set(xlabel="first time the bin's sigma fell by 5 %", ylabel="bin (inner edge), r <= 1.2",
+                  title="where sigma has fallen by 5 %")
+        ax[3].set(xlabel="t", title="|dL/L|, |dE/E| (dashed), removed amounts in")
+        ax[1].legend(loc="upper left", fontsize=6)
     ns = sorted({r["particles"] for r in rows})
     disks = ", ".join(sorted({f"M_disk = {r['disk_mass']:g}, T0 = {r['T0']:g}" for r in rows}))
     fig.suptitle(f"hot disk ({disks}; no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
-    fig.tight_layout(rect=(0, (0.17 * legend_rows + 0.1) / height, 1, 1))
-    fig.savefig(os.path.join(out, "hot_disk.png"), dpi=110)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(os.path.join(out, "hot_disk.png"), dpi=90)
     plt.close(fig)
 
 

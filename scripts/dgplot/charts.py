@@ -1,0 +1,24 @@
+"""Chart layout shared by the plot scripts: charts read at a glance, so a chart with many series is
+drawn as a grid of panels of a few lines each, with one colour per series kind across the panels."""
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+MAX_LINES = 6   # lines per panel (results/README.md: no panel with more than about six)
+
+
+def panel_grid(rows, cols, width=4.3, height=3.4, sharey="row", **kw):
+    """A figure with one panel per (row, col) key, x shared, y shared along a row: (fig, {(row, col): ax})."""
+    fig, axes = plt.subplots(len(rows), len(cols), figsize=(width * len(cols), height * len(rows)),
+                             squeeze=False, sharex=True, sharey=sharey, **kw)
+    return fig, {(r, c): axes[i][j] for i, r in enumerate(rows) for j, c in enumerate(cols)}
+
+
+def colours(keys):
+    """A fixed colour per key (the matplotlib cycle, in the keys' order)."""
+    return {k: f"C{i % 10}" for i, k in enumerate(keys)}
+
+
+def chunks(items, size=MAX_LINES):
+    """items in consecutive groups of at most `size` (the panels of a long series list)."""
+    return [items[i:i + size] for i in range(0, len(items), size)] or [[]]
