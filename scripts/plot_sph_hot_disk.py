@@ -28,7 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from dgplot.charts import chunks
+from dgplot.charts import chunks, legend_panel
 from dgplot.files import git_commit, write_atomically
 from dgplot.manifest import load_series
 from dgplot.scene import grid_step, local_state, scene_sha256, scene_value
@@ -311,7 +311,8 @@ def transport_chart(out, rows, labels):
     at r = 0.5, for the runs with FlowProfile records: one row of five panels per MAX_LINES runs."""
     runs = [(r, name) for r, name in zip(rows, labels) if r["transport"]]
     groups = chunks(runs)
-    fig, axes = plt.subplots(len(groups), 5, figsize=(22, 4.0 * len(groups)), squeeze=False)
+    fig, axes = plt.subplots(len(groups), 6, figsize=(28, 4.0 * len(groups)), squeeze=False,
+                             gridspec_kw={"width_ratios": [1, 1, 1, 1, 1, 1.5]})
     for ax, group in zip(axes, groups):
         for k, (r, name) in enumerate(group):
             t, colour = r["transport"], f"C{k}"
@@ -325,7 +326,7 @@ def transport_chart(out, rows, labels):
         ax[4].set(xlabel="t", ylabel="alpha_Reynolds", title="Reynolds stress (random motions), r = 0.5")
         for a in ax[3:]:
             a.axhline(0, color="k", lw=0.6)
-        ax[0].legend(fontsize=6)
+        legend_panel(ax[5], ax[0])
     fig.tight_layout()
     fig.savefig(os.path.join(out, "transport.png"), dpi=90)
     plt.close(fig)
@@ -341,9 +342,10 @@ def run_labels(rows):
 def chart(out, rows):
     """sigma(r) at t = 0 and later, the profile change against time, where sigma has fallen by 5 %
     (each bin up to r = 1.2 at the first time it has) and the drift of L and E: one row of four panels
-    per MAX_LINES runs (dgplot.charts), the row's runs named in its profile-change panel."""
+    per MAX_LINES runs (dgplot.charts), the row's runs named beside it."""
     groups = chunks(list(zip(rows, run_labels(rows))))
-    fig, axes = plt.subplots(len(groups), 4, figsize=(19, 4.0 * len(groups)), squeeze=False)
+    fig, axes = plt.subplots(len(groups), 5, figsize=(25, 4.0 * len(groups)), squeeze=False,
+                             gridspec_kw={"width_ratios": [1, 1, 1, 1, 1.5]})
     edges = np.arange(0.3, 1.8 + 1e-9, 0.1)
     mid = 0.5 * (edges[:-1] + edges[1:])
     for ax, group in zip(axes, groups):
@@ -365,7 +367,7 @@ def chart(out, rows):
         ax[2].set(xlabel="first time the bin's sigma fell by 5 %", ylabel="bin (inner edge), r <= 1.2",
                   title="where sigma has fallen by 5 %")
         ax[3].set(xlabel="t", title="|dL/L|, |dE/E| (dashed), removed amounts in")
-        ax[1].legend(loc="upper left", fontsize=6)
+        legend_panel(ax[4], ax[1])
     ns = sorted({r["particles"] for r in rows})
     disks = ", ".join(sorted({f"M_disk = {r['disk_mass']:g}, T0 = {r['T0']:g}" for r in rows}))
     fig.suptitle(f"hot disk ({disks}; no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")

@@ -22,3 +22,11 @@ def colours(keys):
 def chunks(items, size=MAX_LINES):
     """items in consecutive groups of at most `size` (the panels of a long series list)."""
     return [items[i:i + size] for i in range(0, len(items), size)] or [[]]
+
+
+def legend_panel(panel, source, fontsize=7):
+    """Turns `panel` into the legend of the lines of `source` (a row's names beside its panels, where
+    they are too long to sit inside one)."""
+    panel.axis("off")
+    handles, labels = source.get_legend_handles_labels()
+    panel.legend(handles, labels, loc="center left", fontsize=fontsize, frameon=False)

@@ -8,9 +8,10 @@ two tables, `.float64` and `.int64` (keys x records, attribute `keys`), and one 
 path (e.g. records/sigma_r: records x bins), with attributes `precision` ("float64", "float32", "int64",
 "bool", "str", "json") and `null` (1 where NaN / "" stands for JSON null); a key only some records carry
 has a dataset PATH.rows of their indices. The group's attribute `order` lists the key paths in the
-JSON's order. Float64 is exact; float32 (the per-bin profiles of PROFILES_FLOAT32) rounds each value to
-24 significant bits (relative error <= 2^-24). read() gives back the dict json.load gave, float32
-values widened to Python floats, thinned keys absent from the records they were left out of."""
+JSON's order; a dataset cropped to its inner radial bins (CROPPED) has attribute `bins`, the full
+count. Float64 is exact; float32 (PROFILES_FLOAT32) rounds each value to 24 significant bits (relative
+error <= 2^-24). read() gives back the dict json.load gave: float32 values widened to Python floats,
+thinned keys absent from the records they were left out of, cropped bins NaN."""
 import json
 
 import h5py
@@ -24,17 +25,22 @@ FORMAT = "diskgrav-series/1"
 PROFILES_FLOAT32 = {"fourier", "vr_r"}
 # Profiles the scripts read only at output times (t = 0 for kappa, Q and the orbital periods; the
 # snapshot times for fig1 and the failure study) are kept only in the records that wrote a snapshot,
-# the first and the last. T(r) and the mass-weighted sigma(r) stay in every record of a run with the
-# FlowProfile keys (torque_r): its transport table averages them over time.
+# the first and the last; but a run with no snapshot between its first and last record (the hot-disk
+# studies' run.outputs = []) keeps its Fourier tables in every record, its only record of the modes
+# (results/sph/hot-disk/README.md quotes their amplitudes at t = 1.5 and 2). T(r) and the mass-weighted
+# sigma(r) stay in every record of a run with the FlowProfile keys (torque_r): its transport table
+# averages them over time.
 THINNED = {"fourier", "vphi_r", "vr_r", "temperature_r", "sigma_r_mass"}
 KEPT_WITH_FLOW = {"temperature_r", "sigma_r_mass"}
+FULL_WITHOUT_OUTPUTS = {"fourier"}
 # The FlowProfile keys are read only inside r = 1.05 (the transport radii 0.3, 0.5, 1.0 +- 0.05; the
 # torque on the bins inside them): kept for the radial bins with centre r < FLOW_RADIUS, read back as
 # NaN beyond.
 CROPPED = {"torque_r", "reynolds_r", "dispersion_r"}
 FLOW_RADIUS = 1.1
 THINNING = ("fourier, vphi_r, vr_r, temperature_r, sigma_r_mass only in the records with a snapshot, "
-            "the first and the last (temperature_r and sigma_r_mass in every record where torque_r is); "
+            "the first and the last (fourier in every record where no snapshot lies between the first and "
+            "the last; temperature_r and sigma_r_mass in every record where torque_r is); "
             f"torque_r, reynolds_r, dispersion_r only for the bins with r < {FLOW_RADIUS} (NaN beyond)")
 COMPRESSION = dict(compression="gzip", compression_opts=9, shuffle=True)
 
@@ -126,10 +132,12 @@ def write(doc, path):
     cols = _columns(records)
     thinned = False
     flow = "torque_r" in cols
+    outputs = any(rec.get("snapshot") for rec in records[1:-1])
     keep = int(np.sum(np.array(doc["axes"]["r"]) < FLOW_RADIUS))
     for key in cols:
         leaf = key.split("/")[-1]
-        if leaf in THINNED and not (flow and leaf in KEPT_WITH_FLOW):
+        kept_in_full = (flow and leaf in KEPT_WITH_FLOW) or (not outputs and leaf in FULL_WITHOUT_OUTPUTS)
+        if leaf in THINNED and not kept_in_full:
             kept = [(i, v) for i, v in cols[key] if _kept(records, i)]
             thinned |= len(kept) != len(cols[key])
             cols[key] = kept

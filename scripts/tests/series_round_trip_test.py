@@ -92,6 +92,13 @@ for i, (a, b) in enumerate(zip(ref["records"], back["records"])):
         assert any(x != y for x, y in zip(flat_a, flat_b)), (i, key, "not stored as float32?")
 assert checked32 == 3 * (bins + 5 * 16), checked32
 
+# A run with no snapshot between its first and last record keeps its Fourier tables in every record.
+quiet = dict(doc, records=[dict(rec, snapshot=None) for rec in doc["records"]])
+series.write(quiet, os.path.join(tmp, "quiet.h5"))
+back = series.read(os.path.join(tmp, "quiet.h5"))
+assert all("fourier" in rec for rec in back["records"]), "fourier thinned in a run without outputs"
+assert all(("vphi_r" in rec) == (i in (0, n - 1)) for i, rec in enumerate(back["records"]))
+
 path = os.path.join(study, e["series"])
 with open(path, "r+b") as f:               # one byte changed: the manifest's sha256 no longer matches
     f.seek(os.path.getsize(path) // 2)
