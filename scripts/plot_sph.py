@@ -25,7 +25,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from dgplot.charts import colours, panel_grid
+from dgplot.charts import colours, panel_grid, save
 from dgplot.files import write_atomically
 from dgplot.scene import grid_step, label, local_state, record_at, scene_sha256, scene_value, seed_of
 from dgplot.snapshots import load_run, sigma_map
@@ -178,7 +178,7 @@ def fig2_chart(out, curves, axes):
         if n == cols[0]:
             a.set_ylabel("sigma")
     fig.suptitle(f"azimuthally averaged sigma(r) at t = {FIG2_TIME} (band: +-1 std over seeds)", fontsize=10)
-    fig.tight_layout(); fig.savefig(os.path.join(out, "fig2.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, os.path.join(out, "fig2.png"))
 
 
 def fig2(out, loaded):
@@ -282,7 +282,7 @@ def sor_cost_chart(out, cyl):
         ax.set_title(f"N={s['records'][0]['particles']} {scene_value(s, 'gravity.mode')}", fontsize=9)
         ax2.set_ylabel("clumps (sigma > clump_sigma), dashed")
         ax.set_xlabel("t"); ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout(); fig.savefig(os.path.join(out, "sor_cost.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, os.path.join(out, "sor_cost.png"))
 
 
 def growth_chart(out, curves):
@@ -304,7 +304,7 @@ def growth_chart(out, curves):
         if n == cols[0]:
             a.set_ylabel("ring amplitude")
     fig.suptitle("ring amplitude (sigma peak - Maclaurin) against t; shaded: the fit window", fontsize=10)
-    fig.tight_layout(); fig.savefig(os.path.join(out, "growth.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, os.path.join(out, "growth.png"))
 
 
 def growth(out, loaded):

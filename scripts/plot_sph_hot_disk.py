@@ -28,7 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from dgplot.charts import chunks, legend_panel
+from dgplot.charts import chunks, legend_panel, save
 from dgplot.files import git_commit, write_atomically
 from dgplot.manifest import load_series
 from dgplot.scene import grid_step, local_state, scene_sha256, scene_value
@@ -328,8 +328,7 @@ def transport_chart(out, rows, labels):
             a.axhline(0, color="k", lw=0.6)
         legend_panel(ax[5], ax[0])
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "transport.png"), dpi=90)
-    plt.close(fig)
+    save(fig, os.path.join(out, "transport.png"), dpi=90)
 
 
 def run_labels(rows):
@@ -372,8 +371,7 @@ def chart(out, rows):
     disks = ", ".join(sorted({f"M_disk = {r['disk_mass']:g}, T0 = {r['T0']:g}" for r in rows}))
     fig.suptitle(f"hot disk ({disks}; no rings), N = {', '.join(map(str, ns))}, to t = {max(r['t_end'] for r in rows):g}")
     fig.tight_layout(rect=(0, 0, 1, 0.97))
-    fig.savefig(os.path.join(out, "hot_disk.png"), dpi=90)
-    plt.close(fig)
+    save(fig, os.path.join(out, "hot_disk.png"), dpi=90)
 
 
 def main():

@@ -30,3 +30,21 @@ def legend_panel(panel, source, fontsize=7):
     panel.axis("off")
     handles, labels = source.get_legend_handles_labels()
     panel.legend(handles, labels, loc="center left", fontsize=fontsize, frameon=False)
+
+
+def save(fig, path, dpi=110):
+    """Writes fig as a PNG at `path` (atomically), losslessly smaller than matplotlib's own: RGB where
+    every pixel is opaque, zlib at its best level (Pillow's optimize); closes fig."""
+    import io
+    import numpy as np
+    from PIL import Image
+    from .files import write_atomically
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    plt.close(fig)
+    im = Image.open(io.BytesIO(buf.getvalue()))
+    if im.mode == "RGBA" and (np.asarray(im)[..., 3] == 255).all():
+        im = im.convert("RGB")
+    out = io.BytesIO()
+    im.save(out, "PNG", optimize=True)
+    write_atomically(path, out.getvalue())
