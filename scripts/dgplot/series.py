@@ -7,7 +7,8 @@ provenance, scene TOML, timing; exact). Group `records/`: the scalar numbers eve
 two tables, `.float64` and `.int64` (keys x records, attribute `keys`), and one dataset per other key
 path (e.g. records/sigma_r: records x bins), with attributes `precision` ("float64", "float32", "int64",
 "bool", "str", "json") and `null` (1 where NaN / "" stands for JSON null); a key only some records carry
-has a dataset PATH.rows of their indices. The group's attribute `order` lists the key paths in the
+has a dataset PATH.rows of their indices (and PATH.inner, PATH.inner.rows: the rows kept only for
+the inner bins). The group's attribute `order` lists the key paths in the
 JSON's order; a dataset cropped to its inner radial bins (CROPPED) has attribute `bins`, the full
 count. Float64 is exact; float32 (PROFILES_FLOAT32) rounds each value to 24 significant bits (relative
 error <= 2^-24). read() gives back the dict json.load gave: float32 values widened to Python floats,
@@ -27,9 +28,10 @@ PROFILES_FLOAT32 = {"fourier", "vr_r"}
 # snapshot times for fig1 and the failure study) are kept only in the records that wrote a snapshot,
 # the first and the last; but a run with no snapshot between its first and last record (the hot-disk
 # studies' run.outputs = []) keeps its Fourier tables in every record, its only record of the modes
-# (results/sph/hot-disk/README.md quotes their amplitudes at t = 1.5 and 2). T(r) and the mass-weighted
-# sigma(r) stay in every record of a run with the FlowProfile keys (torque_r): its transport table
-# averages them over time.
+# (results/sph/hot-disk/README.md quotes their amplitudes at t = 1.5 and 2). In a run with the
+# FlowProfile keys (torque_r), T(r) and the mass-weighted sigma(r) are kept in the other records too,
+# for the bins inside FLOW_RADIUS (dataset PATH.inner; NaN beyond): its transport table averages them
+# over time at r = 0.3, 0.5, 1.0.
 THINNED = {"fourier", "vphi_r", "vr_r", "temperature_r", "sigma_r_mass"}
 KEPT_WITH_FLOW = {"temperature_r", "sigma_r_mass"}
 FULL_WITHOUT_OUTPUTS = {"fourier"}
@@ -40,7 +42,8 @@ CROPPED = {"torque_r", "reynolds_r", "dispersion_r"}
 FLOW_RADIUS = 1.1
 THINNING = ("fourier, vphi_r, vr_r, temperature_r, sigma_r_mass only in the records with a snapshot, "
             "the first and the last (fourier in every record where no snapshot lies between the first and "
-            "the last; temperature_r and sigma_r_mass in every record where torque_r is); "
+            "the last; temperature_r and sigma_r_mass in the other records too where torque_r is, for the "
+            f"bins with r < {FLOW_RADIUS}, NaN beyond); "
             f"torque_r, reynolds_r, dispersion_r only for the bins with r < {FLOW_RADIUS} (NaN beyond)")
 COMPRESSION = dict(compression="gzip", compression_opts=9, shuffle=True)
 
@@ -134,10 +137,12 @@ def write(doc, path):
     flow = "torque_r" in cols
     outputs = any(rec.get("snapshot") for rec in records[1:-1])
     keep = int(np.sum(np.array(doc["axes"]["r"]) < FLOW_RADIUS))
+    inner = {}   # the rows of a key that keep only the bins inside FLOW_RADIUS
     for key in cols:
         leaf = key.split("/")[-1]
-        kept_in_full = (flow and leaf in KEPT_WITH_FLOW) or (not outputs and leaf in FULL_WITHOUT_OUTPUTS)
-        if leaf in THINNED and not kept_in_full:
+        if flow and leaf in KEPT_WITH_FLOW:
+            inner[key] = [(i, v) for i, v in cols[key] if not _kept(records, i)]
+        if leaf in THINNED and not (not outputs and leaf in FULL_WITHOUT_OUTPUTS):
             kept = [(i, v) for i, v in cols[key] if _kept(records, i)]
             thinned |= len(kept) != len(cols[key])
             cols[key] = kept
@@ -159,6 +164,8 @@ def write(doc, path):
             if key not in f64 and key not in i64:
                 leaf = key.split("/")[-1]
                 _write_column(g, key, rows, n, leaf in PROFILES_FLOAT32, keep if leaf in CROPPED else None)
+                if inner.get(key):
+                    _write_column(g, key + ".inner", inner[key], n, leaf in PROFILES_FLOAT32, keep)
 
 
 def _values(ds):
@@ -198,8 +205,11 @@ def read(path):
             if key in tables:
                 rows, values = range(n), tables[key]
             else:
-                rows = g[key + ".rows"][()].tolist() if key + ".rows" in g else range(n)
-                values = _values(g[key])
+                rows, values = [], []
+                for name in (key, key + ".inner"):
+                    if name in g:
+                        rows += g[name + ".rows"][()].tolist() if name + ".rows" in g else range(n)
+                        values += _values(g[name])
             *parents, leaf = key.split("/")
             for i, v in zip(rows, values):
                 node = records[i]

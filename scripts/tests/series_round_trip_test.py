@@ -72,9 +72,10 @@ for i, (a, b) in enumerate(zip(ref["records"], back["records"])):
                 "ring_amplitude", "ring_growth_rate", "sigma_r", "inner_boundary"):
         assert a.get(key) == b.get(key), (i, key, a.get(key), b.get(key))   # float64: exact
     assert list(a) == list(b) or i not in keep, (i, list(a), list(b))
-    for key in ("sigma_r_mass", "temperature_r"):    # the flow run keeps them in every record, float64
-        assert a[key] == b[key], (i, key)
-    for key in ("torque_r", "reynolds_r", "dispersion_r"):
+    for key in ("sigma_r_mass", "temperature_r"):    # the flow run: whole at the kept records, float64
+        assert a[key] == b[key] if i in keep else len(b[key]) == bins, (i, key)
+    inner = ("torque_r", "reynolds_r", "dispersion_r") + (() if i in keep else ("sigma_r_mass", "temperature_r"))
+    for key in inner:                                 # the bins inside FLOW_RADIUS exact, NaN beyond
         assert b[key][:crop] == a[key][:crop], (i, key)
         assert all(math.isnan(x) for x in b[key][crop:]) and len(b[key]) == bins, (i, key)
     for key in ("vphi_r", "vr_r", "fourier"):
