@@ -37,7 +37,7 @@ import numpy as np
 import scipy
 import scipy.signal
 
-from results_io import ROOT, git_commit, write_atomically
+from dgplot.files import ROOT, git_commit, write_atomically
 
 SOLVER = "scipy.signal.fftconvolve"
 
