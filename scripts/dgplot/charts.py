@@ -7,10 +7,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 MAX_LINES = 6   # lines per panel (results/README.md: no panel with more than about six)
 
 
-def panel_grid(rows, cols, width=4.3, height=3.4, sharey="row", **kw):
-    """A figure with one panel per (row, col) key, x shared, y shared along a row: (fig, {(row, col): ax})."""
+def panel_grid(rows, cols, width=4.3, height=3.4, sharex=True, sharey="row", **kw):
+    """A figure with one panel per (row, col) key (default: x shared, y shared along a row):
+    (fig, {(row, col): ax})."""
     fig, axes = plt.subplots(len(rows), len(cols), figsize=(width * len(cols), height * len(rows)),
-                             squeeze=False, sharex=True, sharey=sharey, **kw)
+                             squeeze=False, sharex=sharex, sharey=sharey, **kw)
     return fig, {(r, c): axes[i][j] for i, r in enumerate(rows) for j, c in enumerate(cols)}
 
 
