@@ -26,6 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from dgplot.charts import save  # noqa: E402
 from dgplot.files import ROOT, git_commit, write_atomically  # noqa: E402
 
 FORCE = "g_p90"
@@ -94,6 +95,53 @@ def front(points, metric):
     return out
 
 
+def family(s):
+    """The panel a series is drawn in: the Cartesian kernels per precision, the cylindrical methods."""
+    return "cylindrical" if s["solver"] != "cartesian" else f"cartesian, {s['precision']}"
+
+
+def chart(path, disks, series, metric, ytext, cart_colors, title):
+    """One row of panels per disk (two disks a row), one panel per family of series (at most about six
+    lines a panel, the axes of a disk shared), the legend in the last free panel."""
+    families = list(dict.fromkeys(family(s) for s in sorted(series, key=lambda s: s["solver"] != "cartesian")))
+    per_row = 2
+    nrows = math.ceil((len(disks) + 1) / per_row)
+    fig, axes = plt.subplots(nrows, per_row * len(families), figsize=(3.4 * per_row * len(families), 3.1 * nrows),
+                             squeeze=False)
+    handles, used = {}, set()
+    for i, disk in enumerate(disks):
+        row = axes[i // per_row][(i % per_row) * len(families):(i % per_row + 1) * len(families)]
+        for ax in row[1:]:
+            ax.sharex(row[0])
+            ax.sharey(row[0])
+        for ax, fam in zip(row, families):
+            used.add(ax)
+            for s in (s for s in series if s["disk"] == disk and family(s) == fam):
+                key = (s["solver"], s["kernel"], s["precision"], s["mode"] or "")
+                pts = [p for p in s["points"] if p[metric] is not None and p[metric] > 0]
+                if not pts:
+                    continue
+                (line,) = ax.loglog([p["seconds"] for p in pts], [p[metric] for p in pts], label=s["label"],
+                                    **style(key, cart_colors))
+                handles.setdefault(s["label"], line)
+                for p in (pts[0], pts[-1]):
+                    ax.annotate(str(p["n"]), (p["seconds"], p[metric]), fontsize=5.5, xytext=(2, 2),
+                                textcoords="offset points", color=line.get_color())
+            ax.set_title(f"{disk}: {fam}", fontsize=9)
+            ax.set_xlabel("solve seconds", fontsize=8)
+            ax.set_ylabel(ytext, fontsize=7)
+            ax.grid(True, which="both", alpha=0.25)
+    rest = [ax for ax in axes.flat if ax not in used]
+    for ax in rest:
+        ax.axis("off")
+    legend_ax = rest[0] if rest else axes.flat[-1]
+    legend_ax.legend(handles=list(handles.values()), loc="center", fontsize=7, frameon=False, ncol=2,
+                     title="n at the ends of each line", title_fontsize=7)
+    fig.suptitle(title, fontsize=8.5)
+    fig.tight_layout()
+    save(fig, path, dpi=110)
+
+
 def main():
     src, outdir = sys.argv[1], sys.argv[2]
     doc = json.load(open(src))
@@ -117,43 +165,13 @@ def main():
     run_info = json.load(open(run_info_path)) if os.path.exists(run_info_path) else {}
 
     # ---- charts ----
+    span = f"{min(r['n'] for r in rows)}..{max(r['n'] for r in rows)}"
     for name, (metric, ytext) in METRICS.items():
-        cols = min(4, len(disks) + 1)
-        nrows = math.ceil((len(disks) + 1) / cols)
-        fig, axes = plt.subplots(nrows, cols, figsize=(4.3 * cols, 3.7 * nrows), squeeze=False)
-        handles = {}
-        for ax, disk in zip(axes.flat, disks):
-            for s in (s for s in series if s["disk"] == disk):
-                key = (s["solver"], s["kernel"], s["precision"], s["mode"] or "")
-                pts = [p for p in s["points"] if p[metric] is not None and p[metric] > 0]
-                if not pts:
-                    continue
-                (line,) = ax.loglog([p["seconds"] for p in pts], [p[metric] for p in pts], label=s["label"],
-                                    **style(key, cart_colors))
-                handles.setdefault(s["label"], line)
-                for p in (pts[0], pts[-1]):
-                    ax.annotate(str(p["n"]), (p["seconds"], p[metric]), fontsize=5.5, xytext=(2, 2),
-                                textcoords="offset points", color=line.get_color())
-            ax.set_title(disk, fontsize=10)
-            ax.set_xlabel("solve seconds")
-            ax.set_ylabel(ytext, fontsize=8)
-            ax.grid(True, which="both", alpha=0.25)
-        rest = list(axes.flat)[len(disks):]
-        for ax in rest:
-            ax.axis("off")
-        legend_ax = rest[0] if rest else axes.flat[-1]
-        legend_ax.legend(handles=list(handles.values()), loc="center", fontsize=7, frameon=False,
-                         title="n at the ends of each line", title_fontsize=7)
-        fig.suptitle(f"Speed vs accuracy: {ytext} (Cartesian n = {min(r['n'] for r in rows)}..{max(r['n'] for r in rows)}; "
-                     f"cylindrical on the matched grids; warm = after a {doc['config'].get('warm_rotation', 0.01)} rad "
-                     f"turn) -- {prov.get('threads', '?')} thread{'' if prov.get('threads') == 1 else 's'}, {prov.get('cpu_model', '')}, commit "
-                     f"{str(prov.get('git_commit', ''))[:10]}", fontsize=8.5)
-        fig.tight_layout()
-        path = os.path.join(outdir, f"pareto_{name}.png")
-        tmp = os.path.join(outdir, f".pareto_{name}.tmp.png")
-        fig.savefig(tmp, dpi=130)
-        plt.close(fig)
-        os.replace(tmp, path)
+        title = (f"Speed vs accuracy: {ytext} (Cartesian n = {span}; cylindrical on the matched grids; warm = after a "
+                 f"{doc['config'].get('warm_rotation', 0.01)} rad turn) -- {prov.get('threads', '?')} "
+                 f"thread{'' if prov.get('threads') == 1 else 's'}, {prov.get('cpu_model', '')}, commit "
+                 f"{str(prov.get('git_commit', ''))[:10]}")
+        chart(os.path.join(outdir, f"pareto_{name}.png"), disks, series, metric, ytext, cart_colors, title)
 
     # Warm rows against their cold / direct rows on the same grid.
     warm = []
