@@ -1,7 +1,11 @@
 # Install rules and a package config, so a user's code can find_package(diskgrav) and link
-# diskgrav::solvers (and diskgrav::io, diskgrav::validation).
+# diskgrav::solvers (and diskgrav::io, diskgrav::validation, and diskgrav::mpi where it was built).
 include(CMakePackageConfigHelpers)
-install(TARGETS diskgrav_solvers diskgrav_io diskgrav_validation EXPORT diskgravTargets
+set(diskgrav_installed diskgrav_solvers diskgrav_io diskgrav_validation)
+if(DISKGRAV_MPI)
+  list(APPEND diskgrav_installed diskgrav_mpi)
+endif()
+install(TARGETS ${diskgrav_installed} EXPORT diskgravTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS diskgrav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/solvers/include/ ${PROJECT_SOURCE_DIR}/io/include/
