@@ -31,4 +31,24 @@ if(DISKGRAV_TESTS)
     set_tests_properties(mpi_model_from_committed_timings PROPERTIES TIMEOUT 30
                          PASS_REGULAR_EXPRESSION "16384\\^2 cells on 256 processes")
   endif()
+  # The size rule (docs/design.md "Code conventions"), one test per folder: clang-tidy's
+  # readability-function-size (.clang-tidy: bodies to 60 lines) over the folder's translation units in
+  # compile_commands.json, and source files to 600 lines; accepted exceptions in tests/size_exceptions.txt.
+  find_program(DISKGRAV_CLANG_TIDY NAMES clang-tidy-14 clang-tidy)
+  if(DISKGRAV_CLANG_TIDY)
+    set(size_folders solvers io validation sph app)
+    if(DISKGRAV_BENCH)
+      list(APPEND size_folders bench)
+    endif()
+    foreach(folder IN LISTS size_folders)
+      add_test(NAME function_size_${folder}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/function_size.py ${folder}
+                       --source-dir ${PROJECT_SOURCE_DIR} --build-dir ${PROJECT_BINARY_DIR}
+                       --exceptions ${CMAKE_CURRENT_SOURCE_DIR}/tests/size_exceptions.txt
+                       --clang-tidy ${DISKGRAV_CLANG_TIDY} --jobs 2)
+      set_tests_properties(function_size_${folder} PROPERTIES TIMEOUT 180 PROCESSORS 2)
+    endforeach()
+  else()
+    message(WARNING "diskgrav: no clang-tidy-14 (scripts/deps installs it): the function_size_* tests are not registered")
+  endif()
 endif()
