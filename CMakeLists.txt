@@ -36,13 +36,6 @@ add_subdirectory(io)           # diskgrav::io: HDF5, atomic output, provenance
 add_subdirectory(validation)   # diskgrav::validation: analytic disks, references, accuracy and stability
 add_subdirectory(sph)          # diskgrav::sph: the SPH disk coupled to any solver
 add_subdirectory(app)          # the diskgrav program
-if(DISKGRAV_TESTS)
-  # `diskgrav --version` prints each provenance field (app/tests/cli_version.py).
-  add_test(NAME cli_version_fields
-           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/app/tests/cli_version.py $<TARGET_FILE:diskgrav>
-                   ${PROJECT_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${DISKGRAV_MPI})
-  set_tests_properties(cli_version_fields PROPERTIES TIMEOUT 60)
-endif()
 add_subdirectory(scripts)      # tests of the study and plotting scripts
 if(DISKGRAV_BENCH)
   add_subdirectory(bench)

@@ -31,6 +31,11 @@ if(DISKGRAV_TESTS)
     diskgrav_add_mpi_test(cli_potential_mpi RANKS 1 2 3 4
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_mpi.py $<TARGET_FILE:diskgrav> @MPIRUN@)
   endif()
+  # `diskgrav --version` prints each provenance field (app/tests/cli_version.py).
+  add_test(NAME cli_version_fields
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_version.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${DISKGRAV_MPI})
+  set_tests_properties(cli_version_fields PROPERTIES TIMEOUT 60)
   # A user's project built against the installed package (tests/install_consumer.sh).
   add_test(NAME install_and_find_package
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer.sh ${PROJECT_BINARY_DIR})
