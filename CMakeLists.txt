@@ -37,6 +37,7 @@ add_subdirectory(validation)   # diskgrav::validation: analytic disks, reference
 add_subdirectory(sph)          # diskgrav::sph: the SPH disk coupled to any solver
 add_subdirectory(app)          # the diskgrav program
 add_subdirectory(scripts)      # tests of the study and plotting scripts
+add_subdirectory(python)       # the diskgrav Python package (skipped without pybind11 and NumPy headers)
 if(DISKGRAV_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,39 @@
+// The Python classes' options turned into a library solver, with the program's option names, defaults
+// and checks (app/potential_command.cpp). The two builders are the only place that names a concrete
+// solver class: when the library's solver factory (docs/design.md "The solver factory") is in the tree,
+// each becomes "fill a SolverConfig, call make_solver" and nothing else here changes.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "diskgrav/gravity_solver.hpp"
+
+namespace diskgrav::python {
+
+struct CartesianArgs {
+  int nx = 0, ny = 0;
+  double hx = 0, hy = 0, x0 = 0, y0 = 0;
+  std::string kernel = "lattice", precision = "double", accel = "fd", planner = "measure";
+  int threads = 1;  // 0: all cores
+  std::optional<double> softening;
+};
+
+struct CylindricalArgs {
+  int nr = 0, nphi = 0;
+  double hr = 0;
+  std::optional<int> nz;
+  std::optional<double> zmax, omega, softening;
+  std::string method = "direct", planner = "measure";
+  int multipole_order = 2;
+  double tol = 1e-8;
+  long max_iter = 20000;
+  std::optional<long> budget;
+  int threads = 1;
+};
+
+// Throw InputError (ValueError in Python) with the program's message for a bad option.
+std::unique_ptr<GravitySolver> build_cartesian(const CartesianArgs& args);
+std::unique_ptr<GravitySolver> build_cylindrical(const CylindricalArgs& args);
+
+}  // namespace diskgrav::python
