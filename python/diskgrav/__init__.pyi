@@ -82,7 +82,7 @@ class CylindricalSolver(_Solver):
     def zmax(self) -> float: ...
     @property
     def last_iterations(self) -> int:
-        """SOR sweeps of the last solve (0 for the direct method)."""
+        """SOR sweeps of the last solve, summed over the harmonics (0 for direct)."""
     @property
     def last_residual(self) -> float:
         """Relative residual of the last solve."""

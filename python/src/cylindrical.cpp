@@ -97,7 +97,7 @@ whose defaults suit a library caller.)doc")
       .def_property_readonly("zmax", [](const CylindricalPy& s) { return s.cyl().domain().zmax(); },
                              "Height of the cylinder.")
       .def_property_readonly("last_iterations", [](const CylindricalPy& s) { return s.cyl().report().iterations; },
-                             "SOR sweeps of the last solve (0 for the direct method).")
+                             "SOR sweeps of the last solve, summed over the harmonics (0 for the direct method).")
       .def_property_readonly("last_residual", [](const CylindricalPy& s) { return s.cyl().report().residual; },
                              "Relative residual ||b - A x|| / ||b|| of the last solve (also after it raised).")
       .def_property_readonly("last_converged", [](const CylindricalPy& s) { return s.cyl().report().converged; },

@@ -1,0 +1,69 @@
+"""The GIL is released: two solvers in two Python threads give what they give one after the other;
+a solver reused 100 times does not grow the process; a C-contiguous float64 density is not copied."""
+import threading
+import tracemalloc
+
+import numpy as np
+
+import diskgrav
+from conftest import random_density
+
+
+def make_and_solve(n, sigma, results, key):
+    s = diskgrav.CartesianSolver(n, n, 1.0 / n, 1.0 / n, planner="estimate", threads=1)
+    phi = None
+    for _ in range(5):
+        phi = s.solve(sigma)
+    results[key] = (phi, s.accelerations())
+
+
+def test_two_solvers_in_two_threads_equal_one_after_the_other():
+    sigmas = {"a": random_density(96, 96, 1), "b": random_density(80, 80, 2)}
+    sequential, parallel = {}, {}
+    for key, sigma in sigmas.items():
+        make_and_solve(sigma.shape[0], sigma, sequential, key)
+    threads = [threading.Thread(target=make_and_solve, args=(s.shape[0], s, parallel, k)) for k, s in sigmas.items()]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for key in sigmas:
+        assert np.array_equal(parallel[key][0], sequential[key][0])
+        assert np.array_equal(parallel[key][1][0], sequential[key][1][0])
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096
+
+
+def test_a_solver_reused_100_times_does_not_grow():
+    n = 128
+    s = diskgrav.CartesianSolver(n, n, 1.0 / n, 1.0 / n, planner="estimate")
+    sigma = random_density(n, n)
+    for _ in range(10):
+        s.solve(sigma)
+        s.accelerations()
+    before = resident_bytes()
+    for _ in range(100):
+        s.solve(sigma)  # a new 128 KiB result each time, released by Python
+        s.accelerations()
+        s.interpolate(np.full(10, 0.5), np.full(10, 0.5))
+    growth = resident_bytes() - before
+    assert growth < 2 * 2**20, f"resident set grew by {growth} bytes over 100 solves"
+
+
+def test_a_float64_density_is_read_in_place():
+    n = 256
+    s = diskgrav.CartesianSolver(n, n, 1.0 / n, 1.0 / n, planner="estimate")
+    sigma, out = random_density(n, n), np.empty((n, n))
+    s.solve(sigma, out=out)
+    tracemalloc.start()
+    s.solve(sigma, out=out)
+    in_place = tracemalloc.get_traced_memory()[1]
+    tracemalloc.reset_peak()
+    s.solve(sigma.astype(np.float32), out=out)  # converted once: one 512 KiB float64 copy
+    converted = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert in_place < 64 * 1024
+    assert converted >= n * n * 8
