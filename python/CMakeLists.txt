@@ -51,5 +51,5 @@ if(DISKGRAV_TESTS)
                    DISKGRAV_PROGRAM=$<TARGET_FILE:diskgrav> MPLBACKEND=Agg
                    ${DISKGRAV_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_module PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  set_tests_properties(python_module PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=passive;PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -6,11 +6,12 @@ kernel (lattice), thread count and FFTW planner and wisdom.
 
 Both sides time each repetition as the mean over the same number of calls; the C++ side reports
 Google Benchmark's median over --repeats repetitions, the Python side the median over as many.
---rounds alternates the two sides so that a drift of the machine's speed reaches both. Writes the
+--rounds alternates the two sides so that a drift of the machine's speed reaches both (on a shared
+machine run it under `nice -n -10`: the command it records says so). Writes the
 table (Markdown) and the raw numbers (JSON) into --out; exit status 1 when the Python median exceeds
 the C++ median by more than --limit (default 5 %).
 
-Usage: python/bench_python.py [--build build] [--n 1024] [--threads 1] [--repeats 9] [--rounds 3]
+Usage: python/bench_python.py [--build build] [--n 1024] [--threads 1] [--repeats 3] [--rounds 9]
                               [--planner measure] [--out results/python] [--limit 0.05]
 """
 import argparse
@@ -57,8 +58,8 @@ def main():
     p.add_argument("--build", default=str(ROOT / "build"))
     p.add_argument("--n", type=int, default=1024)
     p.add_argument("--threads", type=int, default=1, choices=[1, 2, 4, 8, 16])
-    p.add_argument("--repeats", type=int, default=9)
-    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--rounds", type=int, default=9)
     p.add_argument("--planner", default="measure")
     p.add_argument("--out", default=str(ROOT / "results" / "python"))
     p.add_argument("--limit", type=float, default=0.05)
@@ -87,9 +88,11 @@ def main():
               for side, samples in (("cpp", cpp), ("py", py)) for k in (0, 1)}
     ratio = median["py", 0] / median["cpp", 0]
     cpu_ratio = median["py", 1] / median["cpp", 1]
-    command = (f"python/bench_python.py --n {args.n} --threads {args.threads} --repeats {args.repeats} "
+    niceness = os.nice(0)
+    command = (f"nice -n {niceness} " if niceness else "") + (f"python/bench_python.py --n {args.n} --threads {args.threads} --repeats {args.repeats} "
                f"--rounds {args.rounds} --planner {args.planner}")
-    machine = f"{platform.node()}, {os.cpu_count()} logical CPUs, load average {os.getloadavg()[0]:.1f} at the end"
+    machine = (f"{platform.node()}, {os.cpu_count()} logical CPUs, niceness {niceness}, load average "
+               f"{os.getloadavg()[0]:.1f} at the end")
 
     def row(name, side, samples):
         wall = [x[0] for x in samples]
