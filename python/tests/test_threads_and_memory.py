@@ -1,6 +1,7 @@
 """The GIL is released: two solvers in two Python threads give what they give one after the other;
 a solver reused 100 times does not grow the process; a C-contiguous float64 density is not copied."""
 import threading
+import time
 import tracemalloc
 
 import numpy as np
@@ -30,6 +31,35 @@ def test_two_solvers_in_two_threads_equal_one_after_the_other():
     for key in sigmas:
         assert np.array_equal(parallel[key][0], sequential[key][0])
         assert np.array_equal(parallel[key][1][0], sequential[key][1][0])
+
+
+def test_the_gil_is_released_while_planning_and_solving():
+    # With the GIL held, no main-thread bytecode runs in the middle third of a construction or a solve
+    # (the switches into and out of C take up to ~20 ms on a loaded machine: a GIL-holding builtin such
+    # as sum(range(10**7)) leaves ticks only there); released, the main thread runs throughout.
+    n, intervals = 2048, []
+    sigma = random_density(n, n)
+
+    def work():
+        t = time.perf_counter()
+        s = diskgrav.CartesianSolver(n, n, 1.0 / n, 1.0 / n, planner="estimate")
+        intervals.append((t, time.perf_counter()))
+        for _ in range(2):
+            t = time.perf_counter()
+            s.solve(sigma)
+            intervals.append((t, time.perf_counter()))
+
+    ticks = []
+    worker = threading.Thread(target=work)
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    worker.join()
+    ticks = np.array(ticks)
+    long_calls = [(a, b) for a, b in intervals if b - a > 0.06]
+    assert long_calls, "the calls were too short to tell"
+    inside = sum(int(np.sum((ticks > a + (b - a) / 3) & (ticks < b - (b - a) / 3))) for a, b in long_calls)
+    assert inside > 0
 
 
 def resident_bytes():
