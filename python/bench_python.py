@@ -30,15 +30,18 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def cpp_round(exe, n, threads, repeats, planner):
-    """Per repetition (wall, CPU) seconds per call, and the iterations of a repetition."""
+    """Per repetition (wall, CPU) seconds per call, the iterations of a repetition, and the build's
+    provenance from the benchmark's JSON context (the diskgrav_* keys, prefix dropped)."""
     out = subprocess.run([str(exe), f"--benchmark_filter=^BM_LoadSolveCopy/{n}/{threads}/",
                           f"--benchmark_repetitions={repeats}", "--benchmark_format=json",
                           f"--planner={planner}", f"--max-n={n}"],
                          check=True, capture_output=True, text=True).stdout
-    rows = json.loads(out)["benchmarks"]
+    report = json.loads(out)
+    rows = report["benchmarks"]
+    provenance = {k[len("diskgrav_"):]: v for k, v in report["context"].items() if k.startswith("diskgrav_")}
     runs = [r for r in rows if r.get("run_type") == "iteration"]
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[runs[0]["time_unit"]]
-    return [(r["real_time"] * scale, r["cpu_time"] * scale) for r in runs], runs[0]["iterations"]
+    return [(r["real_time"] * scale, r["cpu_time"] * scale) for r in runs], runs[0]["iterations"], provenance
 
 
 def python_round(solver, sigma, phi, repeats, iterations):
@@ -70,7 +73,7 @@ def main():
 
     exe = build / "bench" / "bench_python_equivalent"
     # First the C++ side, so that its plans are in the wisdom file the Python solver then reads.
-    cpp, iterations = cpp_round(exe, args.n, args.threads, 1, args.planner)
+    cpp_round(exe, args.n, args.threads, 1, args.planner)
     disk = diskgrav.disks.make("clumps")
     h = 2 * disk.extent / args.n
     c = -disk.extent + (np.arange(args.n) + 0.5) * h
@@ -81,7 +84,7 @@ def main():
     solver.solve(sigma, out=phi)  # warm-up
     cpp, py = [], []
     for _ in range(args.rounds):
-        samples, iterations = cpp_round(exe, args.n, args.threads, args.repeats, args.planner)
+        samples, iterations, provenance = cpp_round(exe, args.n, args.threads, args.repeats, args.planner)
         cpp += samples
         py += python_round(solver, sigma, phi, args.repeats, iterations)
     median = {(side, k): statistics.median(x[k] for x in samples)
@@ -103,6 +106,9 @@ def main():
         f"# Python solve(sigma, out=phi) against the same work in C++, {args.n}^2, {args.threads} thread(s)",
         "",
         f"Regenerate: `{command}` (after `cmake --build build --target diskgrav_python bench_python_equivalent`).",
+        f"Commit {provenance.get('git_commit')}, {provenance.get('build_type')} {provenance.get('cxx_flags')}, "
+        f"{provenance.get('compiler')}, {provenance.get('fftw_version')}, {provenance.get('cpu_model')}, "
+        f"NumPy {np.__version__}, Python {platform.python_version()}.",
         f"Machine: {machine}. Each side: median over {len(cpp)} repetitions of the mean over {iterations}",
         f"calls, in {args.rounds} alternating rounds; kernel lattice, planner {args.planner}, one FFTW wisdom file.",
         "",
@@ -121,7 +127,8 @@ def main():
         "command": command, "machine": machine, "n": args.n, "threads": args.threads, "planner": args.planner,
         "iterations_per_repetition": iterations,
         "cpp_wall_cpu_seconds": cpp, "python_wall_cpu_seconds": py,
-        "wall_ratio": ratio, "cpu_ratio": cpu_ratio}, indent=1) + "\n")
+        "wall_ratio": ratio, "cpu_ratio": cpu_ratio,
+        "provenance": provenance | {"numpy": np.__version__, "python": platform.python_version()}}, indent=1) + "\n")
     print(table)
     return 0 if ratio <= 1 + args.limit else 1
 
