@@ -18,6 +18,8 @@ py::array_t<double> Solver::solve_and_copy(const InputArray* sigma, py::array_t<
   {
     py::gil_scoped_release release;
     const std::lock_guard<std::mutex> lock(busy_);
+    if (!sigma && !loaded_)
+      throw std::invalid_argument("solve(None) solves deposited particles: call deposit(x, y, m) first");
     if (sigma) solver_->load_grid(values(*sigma));
     loaded_ = false;  // a solve consumes the load (the in-place forward transform)
     solved_ = accelerated_ = false;
@@ -30,18 +32,12 @@ py::array_t<double> Solver::solve_and_copy(const InputArray* sigma, py::array_t<
 }
 
 py::array_t<double> Solver::solve(const py::handle& sigma, const py::object& out) {
-  if (sigma.is_none()) return solve_loaded(out);
+  if (sigma.is_none()) return solve_and_copy(nullptr, field_output(out, shape_, "out"));
   const InputArray s = field_input(sigma, shape_, "sigma");
   return solve_and_copy(&s, field_output(out, shape_, "out"));
 }
 
-py::array_t<double> Solver::solve_loaded(const py::object& out) {
-  if (!loaded_) throw py::value_error("solve(None) solves deposited particles: call deposit(x, y, m) first");
-  return solve_and_copy(nullptr, field_output(out, shape_, "out"));
-}
-
 py::tuple Solver::accelerations(const py::object& out) {
-  if (!solved_) throw std::runtime_error("accelerations() needs a solve() first");
   py::object out_a = py::none(), out_b = py::none();
   if (!out.is_none()) {
     if (!py::isinstance<py::sequence>(out) || py::len(out) != 2)
@@ -56,6 +52,7 @@ py::tuple Solver::accelerations(const py::object& out) {
   {
     py::gil_scoped_release release;
     const std::lock_guard<std::mutex> lock(busy_);
+    if (!solved_) throw std::runtime_error("accelerations() needs a solve() first");
     solver_->solve_accelerations();
     accelerated_ = true;
     const std::span<const double> ga = solver_->accel(0), gb = solver_->accel(1);
@@ -75,7 +72,6 @@ void Solver::deposit(const py::handle& x, const py::handle& y, const py::handle&
 }
 
 py::tuple Solver::interpolate(const py::handle& x, const py::handle& y) {
-  if (!solved_) throw std::runtime_error("interpolate() needs a solve() first");
   const InputArray ax = vector_input(x, -1, "x");
   const InputArray ay = vector_input(y, ax.shape(0), "y");
   const py::ssize_t n = ax.shape(0);
@@ -84,6 +80,7 @@ py::tuple Solver::interpolate(const py::handle& x, const py::handle& y) {
   {
     py::gil_scoped_release release;
     const std::lock_guard<std::mutex> lock(busy_);
+    if (!solved_) throw std::runtime_error("interpolate() needs a solve() first");
     if (!accelerated_) {
       solver_->solve_accelerations();
       accelerated_ = true;

@@ -24,8 +24,6 @@ class Solver {
   py::tuple accelerations(const py::object& out);
   // Cloud-in-cell deposit of particle masses; the next solve(None) solves it.
   void deposit(const py::handle& x, const py::handle& y, const py::handle& m);
-  // Solves what deposit() loaded (solve(sigma) loads and solves in one call).
-  py::array_t<double> solve_loaded(const py::object& out);
   // Phi, gx, gy at the points (x[n], y[n]) from the last solve (its accelerations computed if not yet).
   py::tuple interpolate(const py::handle& x, const py::handle& y);
 
@@ -38,7 +36,8 @@ class Solver {
   GravitySolver& library_solver() const { return *solver_; }
 
  private:
-  // The solve and the copy of Phi, without the GIL and under this solver's lock.
+  // The load (sigma null: the deposit's), the solve and the copy of Phi, without the GIL and under
+  // this solver's lock.
   py::array_t<double> solve_and_copy(const InputArray* sigma, py::array_t<double> phi);
 
   std::unique_ptr<GravitySolver> solver_;
