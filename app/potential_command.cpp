@@ -18,6 +18,7 @@
 #include "diskgrav/h5_file.hpp"
 #include "diskgrav/memory.hpp"
 #include "diskgrav/provenance.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "world.hpp"
 #ifdef DISKGRAV_HAVE_MPI
 #include "diskgrav/mpi_cartesian_solver.hpp"
@@ -35,12 +36,11 @@ struct PotentialArgs {
   int threads = 0;
   bool verbose = false;
   // Cylindrical options (issue text: --nz --zmax --multipole-order --omega --tol --max-iter --budget
-  // --method --cold --softening).
-  int nz = 0, multipole_order = 2;
-  double zmax = 0, omega = 0, tol = 1e-8;
-  long max_iter = 20000, budget = 0;
+  // --method --cold --softening) are bound straight into config.cylindrical; the density file gives
+  // the kind and the grid, the named options their enums (solver_config).
   std::string method = "sor";
   bool cold = false;
+  SolverConfig config;
 };
 
 double positive_attribute(const H5File& f, const std::string& name) {
@@ -91,16 +91,51 @@ struct Backend {
   bool row_distributed = false;  // fields must be gathered to rank 0 for output
 };
 
-Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std::vector<std::size_t>& shape) {
-  const CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
-                           finite_attribute(in, "y0"), positive_attribute(in, "hx"), positive_attribute(in, "hy")};
-  grid.validate();
-  CartesianOptions options;
-  options.kernel = parse_kernel(args.kernel, args.softening);
-  options.accel = parse_accel(args.accel);
-  options.planner = parse_planner(args.planner);
-  options.threads = args.threads;
-  options.precision = parse_precision(args.precision);
+// The solver the density file's grid and the options describe, every name parsed and every field
+// checked (SolverConfig::validate) before anything is built.
+SolverKind grid_kind(const H5File& in, const std::string& input) {
+  const std::string name = in.read_string("grid");
+  try {
+    return parse_solver_kind(name);
+  } catch (const InputError&) {
+    throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'",
+                                 input, name));
+  }
+}
+
+SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5File& in,
+                           const std::vector<std::size_t>& shape) {
+  SolverConfig c = args.config;
+  if (kind == SolverKind::cartesian) {
+    const CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
+                             finite_attribute(in, "y0"), positive_attribute(in, "hx"), positive_attribute(in, "hy")};
+    CartesianOptions& o = c.cartesian;
+    o.kernel = parse_kernel(args.kernel, args.softening);
+    o.accel = parse_accel(args.accel);
+    o.planner = parse_planner(args.planner);
+    o.threads = args.threads;
+    o.precision = parse_precision(args.precision);
+    c = SolverConfig::of_grid(grid, o);
+  } else {
+    CylindricalOptions& o = c.cylindrical;
+    o.softening = args.softening;
+    o.threads = args.threads;
+    o.planner = parse_planner(args.planner);
+    o.control.method = parse_solve_method(args.method);
+    o.control.start = args.cold ? StartMode::cold : StartMode::warm;
+#ifdef DISKGRAV_HAVE_MPI
+    if (world().distributed()) o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
+#endif
+    c = SolverConfig::of_grid(CylindricalGrid{static_cast<int>(shape[1]), static_cast<int>(shape[0]),
+                                              positive_attribute(in, "hr")}, o);
+  }
+  c.validate();
+  return c;
+}
+
+Backend cartesian_backend(const PotentialArgs& args, const SolverConfig& config) {
+  const CartesianGrid& grid = config.cartesian_grid;
+  const CartesianOptions& options = config.cartesian;
   Backend b;
   if (world().distributed() || !args.transform.empty()) {
 #ifdef DISKGRAV_HAVE_MPI
@@ -120,15 +155,15 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
     throw InputError("--transform needs a build with DISKGRAV_MPI=ON");
 #endif
   } else {
-    require_memory(cartesian_memory_bytes(grid, options) + grid.cells() * sizeof(double),
+    require_memory(config.memory_bytes() + grid.cells() * sizeof(double),
                    fmt::format("Cartesian grid {} x {} (with the density read from {})", grid.nx, grid.ny, args.input));
-    auto solver = make_cartesian_solver(grid, options);
+    auto solver = make_solver(config);
     b.setup_seconds = solver->setup_seconds();
     b.padded_nx = 2 * grid.nx;
     b.padded_ny = 2 * grid.ny;
     b.solver = std::move(solver);
   }
-  b.write_grid = [grid, options](H5File& f) {
+  b.write_grid = [grid, options = options](H5File& f) {
     std::vector<double> x(grid.nx), y(grid.ny);
     for (int i = 0; i < grid.nx; ++i) x[i] = grid.xc(i);
     for (int j = 0; j < grid.ny; ++j) y[j] = grid.yc(j);
@@ -147,34 +182,14 @@ Backend cartesian_backend(const PotentialArgs& args, const H5File& in, const std
   return b;
 }
 
-Backend cylindrical_backend(const PotentialArgs& args, const H5File& in, const std::vector<std::size_t>& shape) {
-  const CylindricalGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), positive_attribute(in, "hr")};
-  grid.validate();
-  CylindricalOptions o;
-  o.nz = args.nz;
-  o.zmax = args.zmax;
-  o.multipole_order = args.multipole_order;
-  o.omega = args.omega;
-  o.softening = args.softening;
-  o.threads = args.threads;
-  o.planner = parse_planner(args.planner);
-  o.control.method = parse_solve_method(args.method);
-  o.control.start = args.cold ? StartMode::cold : StartMode::warm;
-  o.control.tol = args.tol;
-  o.control.max_iter = args.max_iter;
-  o.control.budget = args.budget;
-  o.control.validate();
-#ifdef DISKGRAV_HAVE_MPI
-  if (world().distributed()) o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
-#endif
-  if (args.omega != 0 && !(args.omega > 0 && args.omega < 2))
-    throw InputError(fmt::format("--omega {} is outside (0, 2), where SOR converges", args.omega));
-  require_memory(CylindricalSolver::memory_bytes(grid, o) + grid.cells() * sizeof(double),
+Backend cylindrical_backend(const PotentialArgs& args, const SolverConfig& config) {
+  const CylindricalGrid& grid = config.cylindrical_grid;
+  require_memory(config.memory_bytes() + grid.cells() * sizeof(double),
                  fmt::format("cylindrical grid {} x {} (with the density read from {})", grid.nr, grid.nphi, args.input));
-  auto solver = std::make_unique<CylindricalSolver>(grid, o);
+  std::unique_ptr<GravitySolver> solver = make_solver(config);
+  const auto* cyl = static_cast<const CylindricalSolver*>(solver.get());  // config.kind is cylindrical
   Backend b;
   b.setup_seconds = solver->setup_seconds();
-  const CylindricalSolver* cyl = solver.get();
   b.write_grid = [grid, cyl](H5File& f) {
     std::vector<double> r(grid.nr), phi(grid.nphi), omega(cyl->harmonic_count());
     std::vector<std::int64_t> iterations(cyl->harmonic_count());
@@ -208,16 +223,15 @@ Backend cylindrical_backend(const PotentialArgs& args, const H5File& in, const s
 void run_potential(const PotentialArgs& args) {
   // 1. Everything the run needs, checked before any work (on every rank alike: they read the same
   // files; what only rank 0 does, such as the output folder check, it shares through on_root).
-  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or positive");
   const H5File in = H5File::open_read(args.input);
-  const std::string kind = in.read_string("grid");
-  if (kind != "cartesian" && kind != "cylindrical")
-    throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'", args.input, kind));
+  const SolverKind kind = grid_kind(in, args.input);
   const std::vector<std::size_t> shape = density_shape(in);
   const std::vector<Vec2> points = read_points(args.sample);
   std::unique_ptr<AtomicOutput> out;
   on_root([&] { out = std::make_unique<AtomicOutput>(args.output); });  // checks the output folder now
-  Backend backend = kind == "cartesian" ? cartesian_backend(args, in, shape) : cylindrical_backend(args, in, shape);
+  const SolverConfig config = solver_config(args, kind, in, shape);
+  Backend backend =
+      config.kind == SolverKind::cartesian ? cartesian_backend(args, config) : cylindrical_backend(args, config);
   GravitySolver& solver = *backend.solver;
   std::vector<double> sigma;
   on_every_rank([&] { sigma = backend.read_density ? backend.read_density(in) : in.read_2d("/sigma").data; });
@@ -239,7 +253,7 @@ void run_potential(const PotentialArgs& args) {
       fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s; "
                  "{} ranks\n", report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
                  backend.setup_seconds, world().size);
-    if (kind == "cartesian") {
+    if (config.kind == SolverKind::cartesian) {
       // Median of five more solves of the same density (each consumes its load); serially also against
       // the median of five bare pairs measured in this process with the same planner and threads.
       std::vector<double> times;
@@ -251,8 +265,8 @@ void run_potential(const PotentialArgs& args) {
       if (backend.padded_nx == 0) {
         if (print) fmt::print(stderr, "median of 5 solves {:.4f} s (slowest rank of {})\n", times[2], world().size);
       } else {
-        const double pair = fftw_pair_seconds(parse_precision(args.precision), static_cast<int>(backend.padded_nx),
-                                              static_cast<int>(backend.padded_ny), parse_planner(args.planner),
+        const double pair = fftw_pair_seconds(config.cartesian.precision, static_cast<int>(backend.padded_nx),
+                                              static_cast<int>(backend.padded_ny), config.cartesian.planner,
                                               args.threads);
         if (print)
           fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, "
@@ -338,16 +352,16 @@ void add_potential_command(CLI::App& app) {
   cmd->add_option("--precision", args->precision, "transforms in double (fftw) or single (fftwf) precision")
       ->capture_default_str()->group(cart);
   auto* cyl = "Cylindrical grids";
-  cmd->add_option("--nz", args->nz, "cells above the plane (default: zmax / hr)")->group(cyl);
-  cmd->add_option("--zmax", args->zmax, "cylinder height (default: its radius nr hr)")->group(cyl);
-  cmd->add_option("--multipole-order", args->multipole_order, "order of the boundary's multipole expansion")
+  cmd->add_option("--nz", args->config.cylindrical.nz, "cells above the plane (default: zmax / hr)")->group(cyl);
+  cmd->add_option("--zmax", args->config.cylindrical.zmax, "cylinder height (default: its radius nr hr)")->group(cyl);
+  cmd->add_option("--multipole-order", args->config.cylindrical.multipole_order, "order of the boundary's multipole expansion")
       ->capture_default_str()->group(cyl);
-  cmd->add_option("--omega", args->omega, "SOR over-relaxation in (0, 2) (default: each harmonic's optimum)")
+  cmd->add_option("--omega", args->config.cylindrical.omega, "SOR over-relaxation in (0, 2) (default: each harmonic's optimum)")
       ->group(cyl);
-  cmd->add_option("--tol", args->tol, "relative residual to stop at")->capture_default_str()->group(cyl);
-  cmd->add_option("--max-iter", args->max_iter, "sweeps per harmonic before the solve fails")
+  cmd->add_option("--tol", args->config.cylindrical.control.tol, "relative residual to stop at")->capture_default_str()->group(cyl);
+  cmd->add_option("--max-iter", args->config.cylindrical.control.max_iter, "sweeps per harmonic before the solve fails")
       ->capture_default_str()->group(cyl);
-  cmd->add_option("--budget", args->budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
+  cmd->add_option("--budget", args->config.cylindrical.control.budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
   cmd->add_option("--method", args->method, "sor or direct")->capture_default_str()->group(cyl);
   cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl);
   cmd->callback([args] { run_potential(*args); });

@@ -17,6 +17,7 @@ diskgrav_library(diskgrav_solvers solvers
   src/cylindrical_solver.cpp
   src/cylindrical_harmonics.cpp
   src/cylindrical_load_readback.cpp
+  src/solver_factory.cpp
   src/memory.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)

@@ -140,6 +140,8 @@ class CylindricalSolver final : public GravitySolver {
   Sampling sampling() const override { return Sampling::cell_average; }
 
   std::size_t cell_count() const override { return grid().cells(); }
+  double kept_radius() const override { return diskgrav::kept_radius(grid()); }
+  double cell_size(Vec2 at) const override { return diskgrav::cell_size(grid(), at); }
   Vec2 cell_centre(std::size_t cell) const override;
   double cell_area(std::size_t cell) const override;
 

@@ -3,6 +3,8 @@
 // loads a surface density onto them, solves for the disk's in-plane potential Phi (G = 1, Phi < 0 for
 // positive mass) and the acceleration g = -grad Phi, and reports each solve.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -14,6 +16,18 @@
 #include "diskgrav/solve_report.hpp"
 
 namespace diskgrav {
+
+// ---- The region a grid serves (docs/design.md "Grids"), one definition for solvers and the factory. ----
+// Radius of the largest disk about the origin that stays one cell inside the Cartesian grid's edge on
+// every side (the deposit's stencil of a particle there still fits).
+inline double kept_radius(const CartesianGrid& g) {
+  return std::min({-g.x0 - g.hx, g.x1() - g.hx, -g.y0 - g.hy, g.y1() - g.hy});
+}
+// The cylinder's R - 2 hr with R = nr hr: beyond it a particle's stencil would reach the last ring.
+inline double kept_radius(const CylindricalGrid& g) { return g.radius() - 2 * g.hr; }
+// The largest side of the cell at (x, y): max(hx, hy); on the cylinder max(hr, r hphi).
+inline double cell_size(const CartesianGrid& g, Vec2) { return std::max(g.hx, g.hy); }
+inline double cell_size(const CylindricalGrid& g, Vec2 at) { return std::max(g.hr, std::hypot(at.x, at.y) * g.hphi()); }
 
 // Particles seen by the deposit: positions and masses, equal lengths.
 struct ParticleView {
@@ -37,6 +51,11 @@ class GravitySolver {
   virtual std::size_t cell_count() const = 0;
   virtual Vec2 cell_centre(std::size_t cell) const = 0;  // Cartesian coordinates
   virtual double cell_area(std::size_t cell) const = 0;
+  // The solver's own domain, so that no caller derives the grid again: the radius within which
+  // particles are kept (kept_radius(grid) above) and the cell size at a point (for Jeans lengths in
+  // cells).
+  virtual double kept_radius() const = 0;
+  virtual double cell_size(Vec2 at) const = 0;
 
   // ---- Load a surface density; each replaces the previous one. ----
   // Evaluates the field on the solver's cells with the solver's sampling().

@@ -62,6 +62,8 @@ class MpiCartesianSolver final : public GravitySolver {
   Sampling sampling() const override { return kernel_sampling(options_.kernel.kind); }
 
   std::size_t cell_count() const override { return static_cast<std::size_t>(rows_) * grid_.nx; }
+  double kept_radius() const override { return diskgrav::kept_radius(grid_); }
+  double cell_size(Vec2 at) const override { return diskgrav::cell_size(grid_, at); }
   Vec2 cell_centre(std::size_t cell) const override;
   double cell_area(std::size_t) const override { return grid_.cell_area(); }
 

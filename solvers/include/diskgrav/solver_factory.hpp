@@ -1,0 +1,76 @@
+// The solver factory (docs/design.md "The solver factory"): one SolverConfig names a backend, its grid
+// and its typed options; make_solver() builds it behind the GravitySolver interface, and
+// make_concrete_solver<T>() as its concrete type for timed loops without a virtual call. The grid is
+// derived from the caller's lengths here and only here (named constructors), so a solver's domain and
+// the config's kept_radius() / cell_size() agree by construction. Option names given as strings (CLI,
+// scene files) are turned into the options' enums by parse_solver_kind and the parse_* of each option's
+// own header, once, while reading; SolverConfig holds no strings.
+#pragma once
+#include <memory>
+#include <string_view>
+
+#include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/gravity_solver.hpp"
+
+namespace diskgrav {
+
+enum class SolverKind { cartesian, cylindrical };
+SolverKind parse_solver_kind(std::string_view name);  // "cartesian", "cylindrical"; InputError otherwise
+std::string_view solver_kind_name(SolverKind kind);
+
+struct SolverConfig {
+  SolverKind kind = SolverKind::cartesian;
+  // Only the grid and options of `kind` are used.
+  CartesianGrid cartesian_grid;
+  CartesianOptions cartesian;
+  CylindricalGrid cylindrical_grid;
+  CylindricalOptions cylindrical;
+
+  // The square [-half_width, half_width]^2 in cells of side `cell`, which must divide 2 half_width
+  // into an even number of cells (the origin on a cell corner); InputError otherwise.
+  static SolverConfig square(double half_width, double cell, const CartesianOptions& options = {});
+  // A Cartesian grid given cell by cell (a density file's).
+  static SolverConfig of_grid(const CartesianGrid& grid, const CartesianOptions& options = {});
+  // The cylinder of nr = round(radius / hr) rings of width hr (the rounding every caller sees: the
+  // grid's radius is nr hr) and nphi cells around.
+  static SolverConfig cylinder(double radius, double hr, int nphi, const CylindricalOptions& options = {});
+  static SolverConfig of_grid(const CylindricalGrid& grid, const CylindricalOptions& options = {});
+
+  // Throws InputError with one message per bad field: the grid, threads, and for the cylinder the
+  // vertical domain, the solve control and omega. The solvers' constructors check the rest (memory).
+  void validate() const;
+  // The solver's kept_radius() and its nominal cell size (Cartesian max(hx, hy), cylindrical hr),
+  // without building it.
+  double kept_radius() const;
+  double cell_size() const;
+  // Bytes the solver will hold (the memory checks before building it).
+  std::size_t memory_bytes() const;
+};
+
+// The configured solver behind the common interface (Cartesian of options.precision). Validates first.
+std::unique_ptr<GravitySolver> make_solver(const SolverConfig& config);
+
+// The configured solver as its concrete type T (BasicCartesianSolver<double | float> or
+// CylindricalSolver), for benchmark loops with no virtual call. Throws InputError when T is not the
+// config's kind and precision.
+template <class T>
+T make_concrete_solver(const SolverConfig& config);
+
+namespace detail {
+void require_kind(const SolverConfig& config, SolverKind kind, Precision precision, std::string_view type);
+}
+
+template <class T>
+T make_concrete_solver(const SolverConfig& config) {
+  config.validate();
+  if constexpr (std::is_same_v<T, CylindricalSolver>) {
+    detail::require_kind(config, SolverKind::cylindrical, Precision::double_precision, "CylindricalSolver");
+    return T(config.cylindrical_grid, config.cylindrical);
+  } else {
+    detail::require_kind(config, SolverKind::cartesian, T::precision, "BasicCartesianSolver");
+    return T(config.cartesian_grid, config.cartesian);
+  }
+}
+
+}  // namespace diskgrav

@@ -1,0 +1,97 @@
+// The solver factory: SolverConfig's named constructors (the grid from the caller's lengths), its
+// checks, and make_solver.
+#include "diskgrav/solver_factory.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "diskgrav/error.hpp"
+
+namespace diskgrav {
+
+SolverKind parse_solver_kind(std::string_view name) {
+  if (name == "cartesian") return SolverKind::cartesian;
+  if (name == "cylindrical") return SolverKind::cylindrical;
+  throw InputError(fmt::format("unknown solver '{}' (known: cartesian, cylindrical)", name));
+}
+
+std::string_view solver_kind_name(SolverKind kind) {
+  return kind == SolverKind::cartesian ? "cartesian" : "cylindrical";
+}
+
+SolverConfig SolverConfig::square(double half_width, double cell, const CartesianOptions& options) {
+  const long n = std::lround(2 * half_width / cell);
+  if (std::abs(n * cell - 2 * half_width) > 1e-9 * half_width || n % 2 != 0)
+    throw InputError(fmt::format("cell = {} must divide 2 half_width = {} into an even number of cells "
+                                 "(origin on a cell corner)", cell, 2 * half_width));
+  return of_grid(CartesianGrid::square(static_cast<int>(n), half_width), options);
+}
+
+SolverConfig SolverConfig::of_grid(const CartesianGrid& grid, const CartesianOptions& options) {
+  SolverConfig c;
+  c.kind = SolverKind::cartesian;
+  c.cartesian_grid = grid;
+  c.cartesian = options;
+  return c;
+}
+
+SolverConfig SolverConfig::cylinder(double radius, double hr, int nphi, const CylindricalOptions& options) {
+  return of_grid(CylindricalGrid{static_cast<int>(std::lround(radius / hr)), nphi, hr}, options);
+}
+
+SolverConfig SolverConfig::of_grid(const CylindricalGrid& grid, const CylindricalOptions& options) {
+  SolverConfig c;
+  c.kind = SolverKind::cylindrical;
+  c.cylindrical_grid = grid;
+  c.cylindrical = options;
+  return c;
+}
+
+void SolverConfig::validate() const {
+  if (kind == SolverKind::cartesian) {
+    cartesian_grid.validate();
+    if (cartesian.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
+    return;
+  }
+  const CylindricalOptions& o = cylindrical;
+  CylindricalSolver::resolve_domain(cylindrical_grid, o);  // the grid and the vertical domain
+  if (o.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
+  o.control.validate();
+  if (o.omega != 0 && !(o.omega > 0 && o.omega < 2))
+    throw InputError(fmt::format("omega = {} is outside (0, 2), where SOR converges", o.omega));
+}
+
+double SolverConfig::kept_radius() const {
+  return kind == SolverKind::cartesian ? diskgrav::kept_radius(cartesian_grid) : diskgrav::kept_radius(cylindrical_grid);
+}
+
+double SolverConfig::cell_size() const {
+  return kind == SolverKind::cartesian ? diskgrav::cell_size(cartesian_grid, {}) : cylindrical_grid.hr;
+}
+
+std::size_t SolverConfig::memory_bytes() const {
+  return kind == SolverKind::cartesian ? cartesian_memory_bytes(cartesian_grid, cartesian)
+                                       : CylindricalSolver::memory_bytes(cylindrical_grid, cylindrical);
+}
+
+std::unique_ptr<GravitySolver> make_solver(const SolverConfig& config) {
+  config.validate();
+  if (config.kind == SolverKind::cartesian) return make_cartesian_solver(config.cartesian_grid, config.cartesian);
+  return std::make_unique<CylindricalSolver>(config.cylindrical_grid, config.cylindrical);
+}
+
+namespace detail {
+
+void require_kind(const SolverConfig& config, SolverKind kind, Precision precision, std::string_view type) {
+  if (config.kind != kind || (kind == SolverKind::cartesian && config.cartesian.precision != precision))
+    throw InputError(fmt::format("make_concrete_solver<{}>: the config is a {} solver{}", type,
+                                 solver_kind_name(config.kind),
+                                 config.kind == SolverKind::cartesian
+                                     ? fmt::format(" in {} precision", precision_name(config.cartesian.precision))
+                                     : ""));
+}
+
+}  // namespace detail
+
+}  // namespace diskgrav
