@@ -117,11 +117,11 @@ std::vector<double> ring_amplitudes(const RadialProfile& prof, const DiskModel& 
 
 int Diagnostics::clumps(const Particles& p) const {
   CellList cells;
-  cells.build(p.x, p.y, p.h, scene_.disk_radius / 64);
+  cells.build(p.x, p.y, p.h, scene_.disk.radius / 64);
   int count = 0;
   std::vector<std::size_t> nb;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.sigma[i] <= scene_.clump_sigma) continue;
+    if (p.sigma[i] <= scene_.diagnostics.clump_sigma) continue;
     nb.clear();
     cells.query(p.x[i], p.y[i], p.h[i], false, nb);
     bool peak = true;
@@ -136,9 +136,9 @@ int Diagnostics::clumps(const Particles& p) const {
 }
 
 nlohmann::json Diagnostics::axes() const {
-  const RadialProfile prof = azimuthal_average(Particles{}, scene_.r_max, static_cast<int>(scene_.bins));
-  std::vector<double> fr(scene_.fourier_bins), unperturbed;
-  for (std::size_t k = 0; k < fr.size(); ++k) fr[k] = (k + 0.5) * scene_.r_max / scene_.fourier_bins;
+  const RadialProfile prof = azimuthal_average(Particles{}, scene_.diagnostics.r_max, static_cast<int>(scene_.diagnostics.bins));
+  std::vector<double> fr(scene_.diagnostics.fourier_bins), unperturbed;
+  for (std::size_t k = 0; k < fr.size(); ++k) fr[k] = (k + 0.5) * scene_.diagnostics.r_max / scene_.diagnostics.fourier_bins;
   for (double r : prof.r) unperturbed.push_back(disk_.unperturbed(r));
   return {{"r", prof.r}, {"sigma_unperturbed", unperturbed}, {"fourier_r", fr}, {"ring_centres", disk_.centres},
           {"fourier_m", "1..16"},
@@ -147,18 +147,18 @@ nlohmann::json Diagnostics::axes() const {
 
 nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
                                    const Tally& accreted, const Tally& lost, double time) const {
-  const RadialProfile prof = azimuthal_average(p, scene_.r_max, static_cast<int>(scene_.bins));
-  const FlowProfile flow = flow_profile(p, scene_.r_max, static_cast<int>(scene_.bins));
+  const RadialProfile prof = azimuthal_average(p, scene_.diagnostics.r_max, static_cast<int>(scene_.diagnostics.bins));
+  const FlowProfile flow = flow_profile(p, scene_.diagnostics.r_max, static_cast<int>(scene_.diagnostics.bins));
   // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
   constexpr int modes = 16;
-  const int fb = static_cast<int>(scene_.fourier_bins);
+  const int fb = static_cast<int>(scene_.diagnostics.fourier_bins);
   std::vector<std::vector<std::complex<double>>> c(fb, std::vector<std::complex<double>>(modes, 0.0));
   std::vector<double> bin_mass(fb, 0.0);
   double jeans_min = INFINITY;
   std::size_t below = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = std::hypot(p.x[i], p.y[i]), phi = std::atan2(p.y[i], p.x[i]);
-    const int k = static_cast<int>(r / scene_.r_max * fb);
+    const int k = static_cast<int>(r / scene_.diagnostics.r_max * fb);
     if (k < fb) {
       bin_mass[k] += p.m[i];
       for (int m = 1; m <= modes; ++m) c[k][m - 1] += p.m[i] * std::polar(1.0, -m * phi);

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "diskgrav/cartesian_solver.hpp"
-#include "diskgrav/cylindrical_solver.hpp"
 
 namespace diskgrav::sph {
 
@@ -13,24 +12,18 @@ GravityCoupling::GravityCoupling(std::unique_ptr<GravitySolver> solver, double c
     : solver_(std::move(solver)),
       central_mass_(central_mass),
       accretion_radius_(accretion_radius),
-      removal_radius_(removal_radius) {}
+      removal_radius_(solver_ ? solver_->kept_radius() : removal_radius) {}
 
 bool GravityCoupling::inside(double x, double y) const {
   if (auto* c = dynamic_cast<const CartesianSolver*>(solver_.get())) {
-    // One cell inside the grid edge on every side.
+    // One cell inside the grid edge on every side: a square, wider than the kept radius's circle.
     const CartesianGrid& g = c->grid();
     return x > g.x0 + g.hx && x < g.x1() - g.hx && y > g.y0 + g.hy && y < g.y1() - g.hy;
   }
-  if (dynamic_cast<const CylindricalSolver*>(solver_.get())) return x * x + y * y < removal_radius_ * removal_radius_;
   return std::isinf(removal_radius_) || x * x + y * y < removal_radius_ * removal_radius_;
 }
 
-double GravityCoupling::cell_size(double x, double y) const {
-  if (auto* c = dynamic_cast<const CartesianSolver*>(solver_.get())) return std::max(c->grid().hx, c->grid().hy);
-  if (auto* c = dynamic_cast<const CylindricalSolver*>(solver_.get()))
-    return std::max(c->grid().hr, std::hypot(x, y) * c->grid().hphi());
-  return 0;
-}
+double GravityCoupling::cell_size(double x, double y) const { return solver_ ? solver_->cell_size({x, y}) : 0; }
 
 void GravityCoupling::tally(const Particles& p, std::size_t i, double u, Tally& t) const {
   const double m = p.m[i];

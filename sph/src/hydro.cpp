@@ -15,12 +15,13 @@
 namespace diskgrav::sph {
 
 void HydroParams::validate() const {
+  // Named by their scene keys (docs/sph.md); the scene's [sph] section is checked here.
   auto positive = [](const char* name, double v) {
-    if (!std::isfinite(v) || v <= 0) throw InputError(fmt::format("sph.{} = {} must be positive", name, v));
+    if (!std::isfinite(v) || v <= 0) throw InputError(fmt::format("{} = {} must be positive", name, v));
   };
-  positive("gamma", gamma - 1);
-  positive("eta", eta);
-  if (!std::isfinite(alpha) || alpha < 0) throw InputError(fmt::format("sph.alpha = {} must be >= 0", alpha));
+  positive("disk.gamma - 1", gamma - 1);
+  positive("sph.eta", eta);
+  if (!std::isfinite(alpha) || alpha < 0) throw InputError(fmt::format("sph.alpha = {} must not be negative", alpha));
   if (balsara && cullen_dehnen)
     throw InputError("sph.cullen_dehnen replaces the Balsara switch: set sph.balsara = false with it");
 }

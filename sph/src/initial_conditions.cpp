@@ -12,16 +12,16 @@ namespace diskgrav::sph {
 
 DiskModel DiskModel::from(const Scene& s) {
   DiskModel d;
-  d.mass = s.disk_mass;
-  d.radius = s.disk_radius;
-  d.amplitude = s.ring_amplitude;
-  d.width = s.ring_width;
-  d.centres = s.ring_centres;
-  d.temperature = s.temperature;
-  d.temperature_radius = s.temperature_radius;
-  d.temperature_exponent = s.temperature_exponent;
-  d.taper_radius = s.accretion_radius;
-  d.taper_width = s.inner_taper;
+  d.mass = s.disk.mass;
+  d.radius = s.disk.radius;
+  d.amplitude = s.rings.amplitude;
+  d.width = s.rings.width;
+  d.centres = s.rings.centres;
+  d.temperature = s.disk.temperature;
+  d.temperature_radius = s.disk.temperature_radius;
+  d.temperature_exponent = s.disk.temperature_exponent;
+  d.taper_radius = s.sph.accretion_radius;
+  d.taper_width = s.disk.inner_taper;
   return d;
 }
 
@@ -66,7 +66,7 @@ double DiskModel::temperature_at(double r) const {
 }
 
 Wave Wave::from(const Scene& s) {
-  return {s.wave_amplitude, s.wave_length, s.wave_centre, s.wave_extent};
+  return {s.wave.amplitude, s.wave.wavelength, s.wave.centre, s.wave.extent};
 }
 
 double Wave::displacement(double r) const {

@@ -144,147 +144,218 @@ void check_non_negative(const char* key, double v) {
   require(std::isfinite(v) && v >= 0, fmt::format("scene: {} = {} must not be negative", key, v));
 }
 
-Scene extract(const toml::table& t) {
-  const Reader r{t};
-  Scene s;
-  s.name = r.str("name");
-  s.disk_mass = r.num("disk.mass");
-  s.disk_radius = r.num("disk.radius");
-  s.central_mass = r.num("disk.central_mass");
-  s.gamma = r.num("disk.gamma");
-  s.temperature = r.num("disk.temperature");
-  s.temperature_radius = r.num("disk.temperature_radius");
-  s.temperature_exponent = r.num("disk.temperature_exponent");
-  s.inner_taper = r.num("disk.inner_taper");
-  s.ring_amplitude = r.num("rings.amplitude");
-  s.ring_width = r.num("rings.width");
-  s.ring_centres = r.list("rings.centres");
-  s.rings_balanced = r.flag("rings.balanced");
-  s.wave_amplitude = r.num("wave.amplitude");
-  s.wave_length = r.num("wave.wavelength");
-  s.wave_centre = r.num("wave.centre");
-  s.wave_extent = r.num("wave.extent");
-  s.wave_fit_start = r.num("wave.fit_start");
-  s.wave_fit_end = r.num("wave.fit_end");
-  s.particles = r.integer("particles.count");
-  s.seed = r.integer("particles.seed");
-  s.glass_steps = r.integer("particles.glass_steps");
-  s.eta = r.num("sph.eta");
-  s.alpha = r.num("sph.alpha");
-  s.balsara = r.flag("sph.balsara");
-  s.cullen_dehnen = r.flag("sph.cullen_dehnen");
-  s.integral_gradients = r.flag("sph.integral_gradients");
+// ---- One reader per section: the typed struct, its range checks. ----
+
+DiskSection read_disk(const Reader& r) {
+  DiskSection d;
+  d.mass = r.num("disk.mass");
+  d.radius = r.num("disk.radius");
+  d.central_mass = r.num("disk.central_mass");
+  d.gamma = r.num("disk.gamma");
+  d.temperature = r.num("disk.temperature");
+  d.temperature_radius = r.num("disk.temperature_radius");
+  d.temperature_exponent = r.num("disk.temperature_exponent");
+  d.inner_taper = r.num("disk.inner_taper");
+  check_positive("disk.mass", d.mass);
+  check_positive("disk.radius", d.radius);
+  check_non_negative("disk.central_mass", d.central_mass);
+  check_positive("disk.temperature", d.temperature);
+  check_positive("disk.temperature_radius", d.temperature_radius);
+  require(d.temperature_radius < d.radius, "scene: disk.temperature_radius must lie inside the disk");
+  check_non_negative("disk.temperature_exponent", d.temperature_exponent);
+  check_non_negative("disk.inner_taper", d.inner_taper);
+  return d;
+}
+
+RingsSection read_rings(const Reader& r, const DiskSection& disk) {
+  RingsSection g;
+  g.amplitude = r.num("rings.amplitude");
+  g.width = r.num("rings.width");
+  g.centres = r.list("rings.centres");
+  g.balanced = r.flag("rings.balanced");
+  check_non_negative("rings.amplitude", g.amplitude);
+  check_positive("rings.width", g.width);
+  for (double c : g.centres)
+    require(c - g.width / 2 > 0 && c + g.width / 2 < disk.radius,
+            fmt::format("scene: ring centre {} (width {}) must lie inside the disk", c, g.width));
+  return g;
+}
+
+WaveSection read_wave(const Reader& r, const DiskSection& disk) {
+  WaveSection w;
+  w.amplitude = r.num("wave.amplitude");
+  w.wavelength = r.num("wave.wavelength");
+  w.centre = r.num("wave.centre");
+  w.extent = r.num("wave.extent");
+  w.fit_start = r.num("wave.fit_start");
+  w.fit_end = r.num("wave.fit_end");
+  require(std::isfinite(w.amplitude) && w.amplitude >= 0 && w.amplitude < 0.5,
+          fmt::format("scene: wave.amplitude = {} must be 0 .. 0.5 (a linear perturbation)", w.amplitude));
+  check_positive("wave.wavelength", w.wavelength);
+  check_positive("wave.extent", w.extent);
+  require(w.centre > 0 && w.centre < disk.radius, fmt::format("scene: wave.centre = {} must lie inside the disk", w.centre));
+  check_non_negative("wave.fit_start", w.fit_start);
+  require(w.fit_end > w.fit_start, "scene: wave.fit_end must be later than wave.fit_start");
+  return w;
+}
+
+ParticlesSection read_particles(const Reader& r, const RingsSection& rings, const WaveSection& wave) {
+  ParticlesSection p;
+  p.count = r.integer("particles.count");
+  p.seed = r.integer("particles.seed");
+  p.glass_steps = r.integer("particles.glass_steps");
+  require(p.count > 0 && p.count <= 100'000'000, fmt::format("scene: particles.count = {} must be 1 .. 1e8", p.count));
+  require(p.glass_steps >= 0, "scene: particles.glass_steps must not be negative");
+  // The unbalanced rings and the wave take v_phi from a rotation curve per particle ring, which a
+  // glass does not have.
+  require(p.glass_steps == 0 || ((rings.balanced || rings.amplitude == 0) && wave.amplitude == 0),
+          "scene: particles.glass_steps > 0 needs rings.balanced = true and wave.amplitude = 0");
+  return p;
+}
+
+BoundarySpin boundary_spin(const std::string& name) {
+  if (name == "free") return BoundarySpin::free;
+  if (name == "fixed") return BoundarySpin::fixed;
+  throw InputError(fmt::format("scene: sph.boundary_spin = '{}' (known: free, fixed)", name));
+}
+
+SphSection read_sph(const Reader& r, const DiskSection& disk) {
+  SphSection s;
+  s.hydro.gamma = disk.gamma;
+  s.hydro.eta = r.num("sph.eta");
+  s.hydro.alpha = r.num("sph.alpha");
+  s.hydro.balsara = r.flag("sph.balsara");
+  s.hydro.cullen_dehnen = r.flag("sph.cullen_dehnen");
+  s.hydro.integral_gradients = r.flag("sph.integral_gradients");
   s.courant = r.num("sph.courant");
   s.force_factor = r.num("sph.force_factor");
   s.accretion_radius = r.num("sph.accretion_radius");
   s.inner_boundary = r.num("sph.inner_boundary");
   s.outer_boundary = r.num("sph.outer_boundary");
-  s.boundary_spin = r.str("sph.boundary_spin");
-  s.solver = r.str("gravity.solver");
-  s.threads = r.integer("gravity.threads");
-  s.planner = r.str("gravity.planner");
-  s.cell = r.num("gravity.cell");
-  s.half_width = r.num("gravity.half_width");
-  s.kernel = r.str("gravity.kernel");
-  s.accel = r.str("gravity.accel");
-  s.hr = r.num("gravity.hr");
-  s.nphi = r.integer("gravity.nphi");
-  s.radius = r.num("gravity.radius");
-  s.mode = r.str("gravity.mode");
-  s.budget = r.integer("gravity.budget");
-  s.tolerance = r.num("gravity.tolerance");
-  s.max_iter = r.integer("gravity.max_iter");
-  s.t_end = r.num("run.t_end");
-  s.outputs = r.list("run.outputs");
-  s.dt_max = r.num("run.dt_max");
-  s.max_steps = r.integer("run.max_steps");
-  s.max_energy_drift = r.num("run.max_energy_drift");
-  s.max_angmom_drift = r.num("run.max_angmom_drift");
-  s.ignore_drift = r.flag("run.ignore_drift");
-  s.r_max = r.num("diagnostics.r_max");
-  s.bins = r.integer("diagnostics.bins");
-  s.fourier_bins = r.integer("diagnostics.fourier_bins");
-  s.clump_sigma = r.num("diagnostics.clump_sigma");
-  s.diagnostics_every = r.num("diagnostics.every");
-
-  check_positive("disk.mass", s.disk_mass);
-  check_positive("disk.radius", s.disk_radius);
-  check_non_negative("disk.central_mass", s.central_mass);
-  check_positive("disk.gamma - 1", s.gamma - 1);
-  check_positive("disk.temperature", s.temperature);
-  check_positive("disk.temperature_radius", s.temperature_radius);
-  require(s.temperature_radius < s.disk_radius, "scene: disk.temperature_radius must lie inside the disk");
-  check_non_negative("disk.temperature_exponent", s.temperature_exponent);
-  check_non_negative("disk.inner_taper", s.inner_taper);
-  check_non_negative("rings.amplitude", s.ring_amplitude);
-  check_positive("rings.width", s.ring_width);
-  for (double c : s.ring_centres)
-    require(c - s.ring_width / 2 > 0 && c + s.ring_width / 2 < s.disk_radius,
-            fmt::format("scene: ring centre {} (width {}) must lie inside the disk", c, s.ring_width));
-  require(std::isfinite(s.wave_amplitude) && s.wave_amplitude >= 0 && s.wave_amplitude < 0.5,
-          fmt::format("scene: wave.amplitude = {} must be 0 .. 0.5 (a linear perturbation)", s.wave_amplitude));
-  check_positive("wave.wavelength", s.wave_length);
-  check_positive("wave.extent", s.wave_extent);
-  require(s.wave_centre > 0 && s.wave_centre < s.disk_radius,
-          fmt::format("scene: wave.centre = {} must lie inside the disk", s.wave_centre));
-  check_non_negative("wave.fit_start", s.wave_fit_start);
-  require(s.wave_fit_end > s.wave_fit_start, "scene: wave.fit_end must be later than wave.fit_start");
-  require(s.particles > 0 && s.particles <= 100'000'000,
-          fmt::format("scene: particles.count = {} must be 1 .. 1e8", s.particles));
-  require(s.glass_steps >= 0, "scene: particles.glass_steps must not be negative");
-  // The unbalanced rings and the wave take v_phi from a rotation curve per particle ring, which a
-  // glass does not have.
-  require(s.glass_steps == 0 || ((s.rings_balanced || s.ring_amplitude == 0) && s.wave_amplitude == 0),
-          "scene: particles.glass_steps > 0 needs rings.balanced = true and wave.amplitude = 0");
-  check_positive("sph.eta", s.eta);
-  check_non_negative("sph.alpha", s.alpha);
-  require(!(s.balsara && s.cullen_dehnen),
-          "scene: sph.cullen_dehnen replaces the Balsara switch: set sph.balsara = false with it");
+  try {
+    s.hydro.validate();  // disk.gamma, eta, alpha, the switches
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("scene: {}", e.what()));
+  }
   check_positive("sph.courant", s.courant);
   check_positive("sph.force_factor", s.force_factor);
   check_positive("sph.accretion_radius", s.accretion_radius);
-  require(s.accretion_radius + s.inner_taper < s.disk_radius,
+  require(s.accretion_radius + disk.inner_taper < disk.radius,
           "scene: sph.accretion_radius + disk.inner_taper must lie inside the disk");
   check_non_negative("sph.inner_boundary", s.inner_boundary);
-  require(s.accretion_radius + s.inner_boundary < s.disk_radius,
+  require(s.accretion_radius + s.inner_boundary < disk.radius,
           fmt::format("scene: sph.accretion_radius + sph.inner_boundary = {} must lie inside the disk (radius {})",
-                      s.accretion_radius + s.inner_boundary, s.disk_radius));
+                      s.accretion_radius + s.inner_boundary, disk.radius));
   check_non_negative("sph.outer_boundary", s.outer_boundary);
-  require(s.accretion_radius + s.inner_boundary < s.disk_radius - s.outer_boundary,
+  require(s.accretion_radius + s.inner_boundary < disk.radius - s.outer_boundary,
           fmt::format("scene: sph.outer_boundary = {} reaches the inner boundary or the accretion radius (disk radius {})",
-                      s.outer_boundary, s.disk_radius));
-  require(s.boundary_spin == "free" || s.boundary_spin == "fixed",
-          fmt::format("scene: sph.boundary_spin = '{}' (known: free, fixed)", s.boundary_spin));
-  require(s.solver == "cartesian" || s.solver == "cylindrical" || s.solver == "none",
-          fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", s.solver));
-  require(s.threads >= 0, "scene: gravity.threads must not be negative");
-  check_positive("gravity.cell", s.cell);
-  check_positive("gravity.half_width", s.half_width);
-  check_positive("gravity.hr", s.hr);
-  require(s.nphi >= 4 && s.nphi % 2 == 0, fmt::format("scene: gravity.nphi = {} must be even and >= 4", s.nphi));
-  check_positive("gravity.radius", s.radius);
-  require(s.mode == "budget" || s.mode == "tolerance",
-          fmt::format("scene: gravity.mode = '{}' (known: budget, tolerance)", s.mode));
-  require(s.budget >= 1, "scene: gravity.budget must be at least 1");
-  check_positive("gravity.tolerance", s.tolerance);
-  require(s.max_iter >= 1, "scene: gravity.max_iter must be at least 1");
-  check_positive("run.t_end", s.t_end);
-  for (double o : s.outputs)
+                      s.outer_boundary, disk.radius));
+  s.boundary_spin = boundary_spin(r.str("sph.boundary_spin"));
+  return s;
+}
+
+// The keys of both grids are checked whichever is chosen (a scene stays valid when --set switches it);
+// the chosen one becomes the factory's config.
+GravitySection read_gravity(const Reader& r) {
+  const std::string solver = r.str("gravity.solver"), mode = r.str("gravity.mode");
+  const std::int64_t threads = r.integer("gravity.threads"), nphi = r.integer("gravity.nphi");
+  const std::int64_t budget = r.integer("gravity.budget"), max_iter = r.integer("gravity.max_iter");
+  const double cell = r.num("gravity.cell"), half_width = r.num("gravity.half_width"), hr = r.num("gravity.hr");
+  const double radius = r.num("gravity.radius"), tolerance = r.num("gravity.tolerance");
+  require(solver == "cartesian" || solver == "cylindrical" || solver == "none",
+          fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", solver));
+  require(threads >= 0, "scene: gravity.threads must not be negative");
+  check_positive("gravity.cell", cell);
+  check_positive("gravity.half_width", half_width);
+  check_positive("gravity.hr", hr);
+  require(nphi >= 4 && nphi % 2 == 0, fmt::format("scene: gravity.nphi = {} must be even and >= 4", nphi));
+  check_positive("gravity.radius", radius);
+  require(mode == "budget" || mode == "tolerance",
+          fmt::format("scene: gravity.mode = '{}' (known: budget, tolerance)", mode));
+  require(budget >= 1, "scene: gravity.budget must be at least 1");
+  check_positive("gravity.tolerance", tolerance);
+  require(max_iter >= 1, "scene: gravity.max_iter must be at least 1");
+  GravitySection g;
+  if (solver == "none") return g;
+  try {
+    const Planner planner = parse_planner(r.str("gravity.planner"));
+    if (parse_solver_kind(solver) == SolverKind::cartesian) {
+      CartesianOptions o;
+      o.kernel = parse_kernel(r.str("gravity.kernel"));
+      o.accel = parse_accel(r.str("gravity.accel"));
+      o.threads = static_cast<int>(threads);
+      o.planner = planner;
+      g.solver = SolverConfig::square(half_width, cell, o);
+    } else {
+      CylindricalOptions o;
+      o.threads = static_cast<int>(threads);
+      o.planner = planner;
+      o.control.start = StartMode::warm;  // from the previous step's solution
+      if (mode == "budget") {
+        o.control.budget = budget;
+      } else {
+        o.control.tol = tolerance;
+        o.control.max_iter = max_iter;
+      }
+      g.solver = SolverConfig::cylinder(radius, hr, static_cast<int>(nphi), o);
+    }
+    g.solver->validate();
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("scene: gravity ({}): {}", solver, e.what()));
+  }
+  return g;
+}
+
+RunSection read_run(const Reader& r) {
+  RunSection u;
+  u.t_end = r.num("run.t_end");
+  u.outputs = r.list("run.outputs");
+  u.dt_max = r.num("run.dt_max");
+  u.max_steps = r.integer("run.max_steps");
+  u.max_energy_drift = r.num("run.max_energy_drift");
+  u.max_angmom_drift = r.num("run.max_angmom_drift");
+  u.ignore_drift = r.flag("run.ignore_drift");
+  check_positive("run.t_end", u.t_end);
+  for (double o : u.outputs)
     require(std::isfinite(o) && o > 0, fmt::format("scene: run.outputs holds {}; times must be positive", o));
-  check_positive("run.dt_max", s.dt_max);
-  require(s.max_steps >= 0, "scene: run.max_steps must not be negative");
-  check_positive("run.max_energy_drift", s.max_energy_drift);
-  check_positive("run.max_angmom_drift", s.max_angmom_drift);
-  check_positive("diagnostics.r_max", s.r_max);
-  require(s.bins >= 2 && s.bins <= 100000, "scene: diagnostics.bins must be 2 .. 1e5");
-  require(s.fourier_bins >= 1 && s.fourier_bins <= 10000, "scene: diagnostics.fourier_bins must be 1 .. 1e4");
-  check_positive("diagnostics.clump_sigma", s.clump_sigma);
-  check_non_negative("diagnostics.every", s.diagnostics_every);
+  check_positive("run.dt_max", u.dt_max);
+  require(u.max_steps >= 0, "scene: run.max_steps must not be negative");
+  check_positive("run.max_energy_drift", u.max_energy_drift);
+  check_positive("run.max_angmom_drift", u.max_angmom_drift);
+  return u;
+}
+
+DiagnosticsSection read_diagnostics(const Reader& r) {
+  DiagnosticsSection d;
+  d.r_max = r.num("diagnostics.r_max");
+  d.bins = r.integer("diagnostics.bins");
+  d.fourier_bins = r.integer("diagnostics.fourier_bins");
+  d.clump_sigma = r.num("diagnostics.clump_sigma");
+  d.every = r.num("diagnostics.every");
+  check_positive("diagnostics.r_max", d.r_max);
+  require(d.bins >= 2 && d.bins <= 100000, "scene: diagnostics.bins must be 2 .. 1e5");
+  require(d.fourier_bins >= 1 && d.fourier_bins <= 10000, "scene: diagnostics.fourier_bins must be 1 .. 1e4");
+  check_positive("diagnostics.clump_sigma", d.clump_sigma);
+  check_non_negative("diagnostics.every", d.every);
+  return d;
+}
+
+Scene extract(const toml::table& t) {
+  const Reader r{t};
+  Scene s;
+  s.name = r.str("name");
+  s.disk = read_disk(r);
+  s.rings = read_rings(r, s.disk);
+  s.wave = read_wave(r, s.disk);
+  s.particles = read_particles(r, s.rings, s.wave);
+  s.sph = read_sph(r, s.disk);
+  s.gravity = read_gravity(r);
+  s.run = read_run(r);
+  s.diagnostics = read_diagnostics(r);
   // The disk must fit where particles are kept, with room for the rim to move.
-  if (s.solver != "none")
-    require(s.disk_radius < s.kept_radius(),
-            fmt::format("scene: the disk (radius {}) is larger than the gravity grid's kept region (radius {})",
-                        s.disk_radius, s.kept_radius()));
+  require(s.disk.radius < s.kept_radius(),
+          fmt::format("scene: the disk (radius {}) is larger than the gravity grid's kept region (radius {})",
+                      s.disk.radius, s.kept_radius()));
   std::ostringstream text;
   text << t;
   s.text = text.str();
@@ -298,11 +369,7 @@ Scene build(toml::table t, const std::vector<std::string>& sets) {
 
 }  // namespace
 
-double Scene::kept_radius() const {
-  if (solver == "cartesian") return half_width - cell;
-  if (solver == "cylindrical") return std::floor(radius / hr) * hr - 2 * hr;
-  return INFINITY;
-}
+double Scene::kept_radius() const { return gravity.solver ? gravity.solver->kept_radius() : INFINITY; }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
   toml::table t = parse_text(default_scene_text(), "default scene");

@@ -15,8 +15,7 @@
 #include <optional>
 
 #include "diskgrav/atomic_output.hpp"
-#include "diskgrav/cartesian_solver.hpp"
-#include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/provenance.hpp"
@@ -29,61 +28,20 @@ namespace {
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted = true; }
 
-HydroParams hydro_params(const Scene& s) {
-  HydroParams h;
-  h.gamma = s.gamma;
-  h.eta = s.eta;
-  h.alpha = s.alpha;
-  h.balsara = s.balsara;
-  h.cullen_dehnen = s.cullen_dehnen;
-  h.integral_gradients = s.integral_gradients;
-  return h;
-}
-
 StepCriteria step_criteria(const Scene& s) {
   StepCriteria c;
-  c.courant = s.courant;
-  c.force = s.force_factor;
-  c.dt_max = s.dt_max;
+  c.courant = s.sph.courant;
+  c.force = s.sph.force_factor;
+  c.dt_max = s.run.dt_max;
   c.validate();
   return c;
-}
-
-std::unique_ptr<GravitySolver> make_solver(const Scene& s) {
-  const int threads = static_cast<int>(s.threads);
-  if (s.solver == "cartesian") {
-    const long n = std::lround(2 * s.half_width / s.cell);
-    if (std::abs(n * s.cell - 2 * s.half_width) > 1e-9 * s.half_width || n % 2 != 0)
-      throw InputError(fmt::format("scene: gravity.cell = {} must divide 2 half_width = {} into an even number of cells "
-                                   "(origin on a cell corner)", s.cell, 2 * s.half_width));
-    CartesianOptions o;
-    o.kernel = parse_kernel(s.kernel);
-    o.accel = parse_accel(s.accel);
-    o.threads = threads;
-    o.planner = parse_planner(s.planner);
-    return std::make_unique<CartesianSolver>(CartesianGrid::square(static_cast<int>(n), s.half_width), o);
-  }
-  if (s.solver == "cylindrical") {
-    const long nr = std::lround(s.radius / s.hr);
-    CylindricalOptions o;
-    o.threads = threads;
-    o.planner = parse_planner(s.planner);
-    o.control.start = StartMode::warm;
-    if (s.mode == "budget") {
-      o.control.budget = s.budget;
-    } else {
-      o.control.tol = s.tolerance;
-      o.control.max_iter = s.max_iter;
-    }
-    return std::make_unique<CylindricalSolver>(CylindricalGrid{static_cast<int>(nr), static_cast<int>(s.nphi), s.hr}, o);
-  }
-  return nullptr;
 }
 
 }  // namespace
 
 GravityCoupling make_gravity(const Scene& s) {
-  return GravityCoupling(make_solver(s), s.central_mass, s.accretion_radius, s.kept_radius());
+  return GravityCoupling(s.gravity.solver ? make_solver(*s.gravity.solver) : nullptr, s.disk.central_mass,
+                         s.sph.accretion_radius);
 }
 
 int exit_code(RunStatus s) {
@@ -99,15 +57,15 @@ int exit_code(RunStatus s) {
 Simulation::Simulation(const Scene& scene)
     : scene_(scene),
       disk_(DiskModel::from(scene)),
-      hydro_(hydro_params(scene)),
+      hydro_(scene.sph.hydro),
       gravity_(make_gravity(scene)),
       criteria_(step_criteria(scene)),
       diagnostics_(scene, disk_) {
-  for (double t : scene.outputs)
-    if (t < scene.t_end) times_.push_back(t);
+  for (double t : scene.run.outputs)
+    if (t < scene.run.t_end) times_.push_back(t);
   std::sort(times_.begin(), times_.end());
   times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
-  times_.push_back(scene.t_end);
+  times_.push_back(scene.run.t_end);
 }
 
 void Simulation::compute_forces(double dt) {
@@ -122,7 +80,7 @@ void Simulation::compute_forces(double dt) {
   last_iterations_ = r ? r->iterations : 0;
   last_residual_ = r ? r->residual : 0.0;
   state_.gravity_iterations += last_iterations_;
-  const BoundaryLoad load = take_constraint_forces(particles_, scene_.boundary_spin == "fixed");
+  const BoundaryLoad load = take_constraint_forces(particles_, scene_.sph.boundary_spin == BoundarySpin::fixed);
   state_.boundary_torque = load.torque;
   state_.boundary_power = load.power;
 }
@@ -151,7 +109,7 @@ void Simulation::initialise() {
   // that disk's own particles), not in balance with their own pressure and gravity, which would make
   // them a steady state of the linear equations (see impose_wave).
   std::optional<RotationCurve> smooth;
-  if (!scene_.rings_balanced && disk_.amplitude > 0) {
+  if (!scene_.rings.balanced && disk_.amplitude > 0) {
     DiskModel without = disk_;
     without.amplitude = 0;
     place_in_equilibrium(without);
@@ -164,9 +122,9 @@ void Simulation::initialise() {
   if (wave.amplitude > 0) impose_wave(p, wave);
   // The boundary rings hold their particles at their radii from here on (the final force pass is theirs).
   const std::int64_t held =
-      scene_.inner_boundary > 0 ? hold_inside(p, scene_.accretion_radius + scene_.inner_boundary) : 0;
+      scene_.sph.inner_boundary > 0 ? hold_inside(p, scene_.sph.accretion_radius + scene_.sph.inner_boundary) : 0;
   const std::int64_t held_outer =
-      scene_.outer_boundary > 0 ? hold_outside(p, scene_.disk_radius - scene_.outer_boundary) : 0;
+      scene_.sph.outer_boundary > 0 ? hold_outside(p, scene_.disk.radius - scene_.sph.outer_boundary) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
   const double clamped = state_.rim_clamped_mass;
@@ -201,17 +159,17 @@ void Simulation::initialise() {
 
 PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
   PlacementReport placed;
-  particles_ = place_disk(disk, static_cast<std::size_t>(scene_.particles), scene_.accretion_radius, scene_.eta,
-                          static_cast<unsigned long long>(scene_.seed), placed);
+  particles_ = place_disk(disk, static_cast<std::size_t>(scene_.particles.count), scene_.sph.accretion_radius, scene_.sph.hydro.eta,
+                          static_cast<unsigned long long>(scene_.particles.seed), placed);
   Particles& p = particles_;
-  if (scene_.glass_steps > 0)  // its own random stream, so the ring phases stay those of the seed
-    glass_ = relax_to_glass(p, disk, scene_.accretion_radius, hydro_.params(), scene_.glass_steps,
-                            static_cast<unsigned long long>(scene_.seed) ^ 0x9e3779b97f4a7c15ULL);
+  if (scene_.particles.glass_steps > 0)  // its own random stream, so the ring phases stay those of the seed
+    glass_ = relax_to_glass(p, disk, scene_.sph.accretion_radius, hydro_.params(), scene_.particles.glass_steps,
+                            static_cast<unsigned long long>(scene_.particles.seed) ^ 0x9e3779b97f4a7c15ULL);
   remove_particles();  // a ring at the very edge of a grid's kept region
   // Entropy from T(r) of the unperturbed profile and the particle's own SPH sigma: p* = T sigma.
   hydro_.density(p);
   for (std::size_t i = 0; i < p.size(); ++i)
-    p.entropy[i] = disk.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.gamma);
+    p.entropy[i] = disk.temperature_at(std::hypot(p.x[i], p.y[i])) * std::pow(p.sigma[i], 1 - scene_.disk.gamma);
   // Rotational equilibrium v_phi^2 / r = -g_r with the code's own pressure force and gravity at the
   // particles (docs/method.md §2), v = 0 while measuring so no viscosity acts.
   std::fill(p.vx.begin(), p.vx.end(), 0.0);
@@ -235,8 +193,8 @@ PlacementReport Simulation::place_in_equilibrium(const DiskModel& disk) {
 }
 
 void Simulation::restore(const Snapshot& s) {
-  if (s.solver != (gravity_.solver() ? std::string(gravity_.solver()->name()) : std::string("none")))
-    throw InputError(fmt::format("snapshot solver '{}' differs from the scene's '{}'", s.solver, scene_.solver));
+  if (s.solver != scene_.gravity.solver_name())
+    throw InputError(fmt::format("snapshot solver '{}' differs from the scene's '{}'", s.solver, scene_.gravity.solver_name()));
   particles_ = s.particles;
   state_ = s.state;
   if (auto* c = dynamic_cast<CylindricalSolver*>(gravity_.solver())) c->set_warm_state(s.warm_state);
@@ -393,7 +351,7 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   const bool tty = isatty(2);
   // Diagnostics-only records each time t passes a multiple of diagnostics.every (the state is not
   // touched, so restarts stay exact).
-  const double every = scene_.diagnostics_every;
+  const double every = scene_.diagnostics.every;
   double next_record = every > 0 ? (std::floor(state_.time / every + 1e-9) + 1) * every : INFINITY;
   // One test for "t has reached a record time", used both to write the record and to move past it:
   // t summed from equal steps lands a rounding error short of a multiple of `every` (t = 2.4999...
@@ -413,10 +371,10 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
                              state_.step);
       break;
     }
-    if (scene_.max_steps > 0 && state_.step >= scene_.max_steps) {
+    if (scene_.run.max_steps > 0 && state_.step >= scene_.run.max_steps) {
       write_output(out, "snapshot_stop.h5");
       status = RunStatus::step_cap;
-      message_ = fmt::format("stopped at run.max_steps = {} (t = {:.6g}); snapshot_stop.h5 written", scene_.max_steps,
+      message_ = fmt::format("stopped at run.max_steps = {} (t = {:.6g}); snapshot_stop.h5 written", scene_.run.max_steps,
                              state_.time);
       break;
     }
@@ -434,16 +392,16 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
       write_output(out, "");
     }
     while (reached(next_record)) next_record += every;
-    if ((land || state_.step % 50 == 0) && !scene_.ignore_drift) {
+    if ((land || state_.step % 50 == 0) && !scene_.run.ignore_drift) {
       const double de = drift_energy(), dl = drift_lz();
-      if (de > scene_.max_energy_drift || dl > scene_.max_angmom_drift) {
+      if (de > scene_.run.max_energy_drift || dl > scene_.run.max_angmom_drift) {
         if (!land) write_output(out, "snapshot_stop.h5");
         status = RunStatus::drift;
-        message_ = de > scene_.max_energy_drift
+        message_ = de > scene_.run.max_energy_drift
                        ? fmt::format("total energy drifted by {:.3g} > run.max_energy_drift = {} at t = {:.6g} "
-                                     "(set run.ignore_drift=true to go on)", de, scene_.max_energy_drift, state_.time)
+                                     "(set run.ignore_drift=true to go on)", de, scene_.run.max_energy_drift, state_.time)
                        : fmt::format("angular momentum drifted by {:.3g} > run.max_angmom_drift = {} at t = {:.6g} "
-                                     "(set run.ignore_drift=true to go on)", dl, scene_.max_angmom_drift, state_.time);
+                                     "(set run.ignore_drift=true to go on)", dl, scene_.run.max_angmom_drift, state_.time);
         break;
       }
     }
@@ -451,9 +409,9 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
     if (progress && now - last_print > std::chrono::seconds(2)) {
       last_print = now;
       const double wall = std::chrono::duration<double>(now - start).count();
-      const double eta = state_.time > t_start ? wall * (scene_.t_end - state_.time) / (state_.time - t_start) : 0;
+      const double eta = state_.time > t_start ? wall * (scene_.run.t_end - state_.time) / (state_.time - t_start) : 0;
       fmt::print(stderr, "{}sph: t = {:.4f} / {}  step {}  dt = {:.3e}  particles {}  ETA {:.0f} s{}", tty ? "\r" : "",
-                 state_.time, scene_.t_end, state_.step, particles_.size() ? next_time_step(particles_, criteria_) : 0.0,
+                 state_.time, scene_.run.t_end, state_.step, particles_.size() ? next_time_step(particles_, criteria_) : 0.0,
                  particles_.size(), eta, tty ? "   " : "\n");
     }
   }

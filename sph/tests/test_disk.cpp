@@ -349,7 +349,7 @@ TEST(InitialConditions, TemperatureExponentTwoLeavesTheHotRimInBalance) {
 TEST(InitialConditions, InnerTaperTakesTheProfileToZeroAtTheHole) {
   const Scene scene = load_scene(hot_disk, {"disk.inner_taper=0.2", "disk.temperature_exponent=2"});
   const DiskModel disk = DiskModel::from(scene);
-  const double ra = scene.accretion_radius, w = 0.2, e = 1e-6;
+  const double ra = scene.sph.accretion_radius, w = 0.2, e = 1e-6;
   EXPECT_EQ(disk.unperturbed(ra), 0.0);
   EXPECT_EQ(disk.temperature_at(ra), 0.0);
   EXPECT_LT(disk.unperturbed(ra + e) / disk.maclaurin(ra + e), 1e-10);                      // zero slope at r_a
@@ -370,7 +370,7 @@ TEST(InitialConditions, InnerTaperTakesTheProfileToZeroAtTheHole) {
   }
   mass *= (disk.radius - ra) / n / 3;
   PlacementReport report;
-  place_disk(disk, 3000, ra, scene.eta, 1, report);
+  place_disk(disk, 3000, ra, scene.sph.hydro.eta, 1, report);
   EXPECT_NEAR(report.mass_placed, mass, 1e-6 * mass);
   EXPECT_LT(mass, 0.5 - 1e-3);  // the taper removed mass: the test is not of the untapered disk
   std::printf("inner taper w = 0.2: mass placed %.6f, tapered profile %.6f\n", report.mass_placed, mass);

@@ -17,11 +17,11 @@ const std::string hot_disk = std::string(DISKGRAV_SCENES) + "/hot-disk.toml";
 TEST(Glass, RelaxesTheJitteredLatticeToTheDisksProfile) {
   const Scene scene = load_scene(hot_disk, {});
   const DiskModel disk = DiskModel::from(scene);
-  const double ra = scene.accretion_radius, R = disk.radius;
+  const double ra = scene.sph.accretion_radius, R = disk.radius;
   PlacementReport placed;
-  Particles p = place_disk(disk, 3000, ra, scene.eta, 1, placed);
+  Particles p = place_disk(disk, 3000, ra, scene.sph.hydro.eta, 1, placed);
   HydroParams params;
-  params.eta = scene.eta;
+  params.eta = scene.sph.hydro.eta;
   const GlassReport g = relax_to_glass(p, disk, ra, params, 300, 7);
   std::printf("sigma_SPH / sigma_t - 1, rms: lattice %.4f, jittered %.4f, glass %.4f (%.0f %% moving)\n",
               g.rms_lattice, g.rms_jittered, g.rms_glass, 100 * g.moving_fraction);

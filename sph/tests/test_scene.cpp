@@ -34,14 +34,14 @@ std::string input_error(F&& f) {
 
 TEST(Scene, DefaultIsThePapersDisk) {
   const Scene s = load_scene("", {});
-  EXPECT_EQ(s.disk_mass, 0.5);
-  EXPECT_EQ(s.disk_radius, 2.0);
-  EXPECT_EQ(s.central_mass, 0.5);
-  EXPECT_EQ(s.gamma, 1.667);
-  EXPECT_EQ(s.temperature, 0.01);
-  EXPECT_EQ(s.ring_centres, (std::vector<double>{0.8, 1.2, 1.6}));
-  EXPECT_EQ(s.solver, "cartesian");
-  EXPECT_EQ(s.particles, 160000);
+  EXPECT_EQ(s.disk.mass, 0.5);
+  EXPECT_EQ(s.disk.radius, 2.0);
+  EXPECT_EQ(s.disk.central_mass, 0.5);
+  EXPECT_EQ(s.disk.gamma, 1.667);
+  EXPECT_EQ(s.disk.temperature, 0.01);
+  EXPECT_EQ(s.rings.centres, (std::vector<double>{0.8, 1.2, 1.6}));
+  EXPECT_EQ(s.gravity.solver_name(), "cartesian");
+  EXPECT_EQ(s.particles.count, 160000);
 }
 
 TEST(Scene, FileAndSetOverrideInOrder) {
@@ -49,11 +49,11 @@ TEST(Scene, FileAndSetOverrideInOrder) {
   const Scene s = load_scene(path, {"particles=700", "t_end=1", "gravity.solver=cylindrical", "run.outputs=[0.5]",
                                     "sph.alpha=2"});
   EXPECT_EQ(s.name, "t");
-  EXPECT_EQ(s.particles, 700);
-  EXPECT_EQ(s.t_end, 1.0);  // an integer where a float is expected
-  EXPECT_EQ(s.solver, "cylindrical");  // a bare word is a string
-  EXPECT_EQ(s.outputs, std::vector<double>{0.5});
-  EXPECT_EQ(s.alpha, 2.0);
+  EXPECT_EQ(s.particles.count, 700);
+  EXPECT_EQ(s.run.t_end, 1.0);  // an integer where a float is expected
+  EXPECT_EQ(s.gravity.solver_name(), "cylindrical");  // a bare word is a string
+  EXPECT_EQ(s.run.outputs, std::vector<double>{0.5});
+  EXPECT_EQ(s.sph.hydro.alpha, 2.0);
   // The merged text reproduces the scene.
   const Scene again = scene_from_text(s.text, {});
   EXPECT_EQ(again.particles, 700);

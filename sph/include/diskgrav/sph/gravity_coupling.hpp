@@ -6,6 +6,7 @@
 // Cartesian: one cell inside the grid edge, where the deposit would still fit) are removed and their
 // mass, momentum, angular momentum and energy tallied.
 #pragma once
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +25,11 @@ struct Tally {
 
 class GravityCoupling {
  public:
-  // solver may be null: no self-gravity (hydro tests); central_mass may be 0.
+  // solver may be null: no self-gravity (hydro tests); central_mass may be 0. Particles are kept
+  // within the solver's kept_radius() (Cartesian: the square one cell inside the grid edge), without a
+  // solver within removal_radius.
   GravityCoupling(std::unique_ptr<GravitySolver> solver, double central_mass, double accretion_radius,
-                  double removal_radius);
+                  double removal_radius = INFINITY);
 
   GravitySolver* solver() const { return solver_.get(); }
   double central_mass() const { return central_mass_; }
@@ -34,8 +37,8 @@ class GravityCoupling {
   double removal_radius() const { return removal_radius_; }
   // Whether a point lies where particles are kept (the removal test of remove()).
   bool inside(double x, double y) const;
-  // The grid's cell size at (x, y) (Cartesian: max(hx, hy); cylindrical: max(hr, r hphi)); 0 without
-  // a grid. For Jeans lengths in cells.
+  // The solver's cell size at (x, y) (GravitySolver::cell_size); 0 without a grid. For Jeans lengths
+  // in cells.
   double cell_size(double x, double y) const;
 
   // Removes particles inside the accretion radius (into `accreted`) or outside the kept region (into

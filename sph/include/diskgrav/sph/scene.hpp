@@ -3,47 +3,76 @@
 // type or out of range is an InputError naming it, raised before any work.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "diskgrav/solver_factory.hpp"
+#include "diskgrav/sph/hydro.hpp"
 
 namespace diskgrav::sph {
 
-struct Scene {
-  std::string name;
-  // [disk]
-  double disk_mass = 0, disk_radius = 0, central_mass = 0, gamma = 0, temperature = 0, temperature_radius = 0,
+// The held boundary rings (sph.boundary_spin): free to turn, or fixed at their initial rotation.
+enum class BoundarySpin { free, fixed };
+
+// One typed struct per TOML section, each read and checked once (scene.cpp); choices are enums.
+struct DiskSection {
+  double mass = 0, radius = 0, central_mass = 0, gamma = 0, temperature = 0, temperature_radius = 0,
          temperature_exponent = 1, inner_taper = 0;
-  // [rings]
-  double ring_amplitude = 0, ring_width = 0;
-  std::vector<double> ring_centres;
-  bool rings_balanced = true;
-  // [wave]
-  double wave_amplitude = 0, wave_length = 0, wave_centre = 0, wave_extent = 0, wave_fit_start = 0, wave_fit_end = 0;
-  // [particles]
-  std::int64_t particles = 0, seed = 0, glass_steps = 0;
-  // [sph]
-  double eta = 0, alpha = 0, courant = 0, force_factor = 0, accretion_radius = 0, inner_boundary = 0,
-         outer_boundary = 0;
-  bool balsara = true, cullen_dehnen = false, integral_gradients = false;
-  std::string boundary_spin = "free";  // the held rings: "free" to turn, or "fixed" at their initial rotation
-  // [gravity]
-  std::string solver, planner, kernel, accel, mode;
-  std::int64_t threads = 0, nphi = 0, budget = 0, max_iter = 0;
-  double cell = 0, half_width = 0, hr = 0, radius = 0, tolerance = 0;
-  // [run]
+};
+struct RingsSection {
+  double amplitude = 0, width = 0;
+  std::vector<double> centres;
+  bool balanced = true;
+};
+struct WaveSection {
+  double amplitude = 0, wavelength = 0, centre = 0, extent = 0, fit_start = 0, fit_end = 0;
+};
+struct ParticlesSection {
+  std::int64_t count = 0, seed = 0, glass_steps = 0;
+};
+struct SphSection {
+  // eta, alpha, the viscosity switches and integral_gradients, with gamma from [disk]; checked by
+  // HydroParams::validate.
+  HydroParams hydro;
+  double courant = 0, force_factor = 0, accretion_radius = 0, inner_boundary = 0, outer_boundary = 0;
+  BoundarySpin boundary_spin = BoundarySpin::free;
+};
+struct GravitySection {
+  // The grid solver (the factory's config: grid, kernel, planner, threads, the cylinder's budget or
+  // tolerance mode); empty for solver = "none", no self-gravity.
+  std::optional<SolverConfig> solver;
+  std::string_view solver_name() const { return solver ? solver_kind_name(solver->kind) : "none"; }
+};
+struct RunSection {
   double t_end = 0, dt_max = 0, max_energy_drift = 0, max_angmom_drift = 0;
   std::vector<double> outputs;
   std::int64_t max_steps = 0;
   bool ignore_drift = false;
-  // [diagnostics]
-  double r_max = 0, clump_sigma = 0, diagnostics_every = 0;
+};
+struct DiagnosticsSection {
+  double r_max = 0, clump_sigma = 0, every = 0;
   std::int64_t bins = 0, fourier_bins = 0;
+};
+
+struct Scene {
+  std::string name;
+  DiskSection disk;
+  RingsSection rings;
+  WaveSection wave;
+  ParticlesSection particles;
+  SphSection sph;
+  GravitySection gravity;
+  RunSection run;
+  DiagnosticsSection diagnostics;
 
   // The merged TOML (default + file + overrides) that produced this scene: snapshots keep it so a
   // restart runs the same scene.
   std::string text;
 
-  // Radius of the region where particles are kept (removal radius), for the disk-fits check.
+  // Radius of the region where particles are kept: the grid solver's own kept radius (infinite
+  // without self-gravity), for the disk-fits check.
   double kept_radius() const;
 };
 
