@@ -9,7 +9,7 @@
 
 #include "bench_support.hpp"
 #include "bench_workload.hpp"
-#include "diskgrav/cartesian_solver.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace {
 
@@ -36,7 +36,7 @@ Solver make_cartesian(int n, KernelKind kind) {
   o.accel = AccelMethod::finite_difference;  // the potential alone is the timed solve
   o.planner = planner();
   o.precision = Solver::precision;
-  return Solver(CartesianGrid::square(n, workload_disk().extent()), o);
+  return make_concrete_solver<Solver>(SolverConfig::of_grid(CartesianGrid::square(n, workload_disk().extent()), o));
 }
 
 // The potential solve; the solver's own phase timers are reported as mean seconds per solve.

@@ -8,22 +8,21 @@
 
 #include "bench_support.hpp"
 #include "bench_workload.hpp"
-#include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace {
 
 using namespace diskgrav;
 using namespace diskgrav::bench;
 
-CylindricalGrid bench_grid(int nr) { return {nr, 2 * nr, 2.0 * workload_radius() / nr}; }
-
-CylindricalOptions bench_options(SolveMethod method, StartMode start, long budget) {
+// The nr x 2nr grid of radius twice the workload disk's, solved as asked.
+SolverConfig bench_config(int nr, SolveMethod method, StartMode start, long budget) {
   CylindricalOptions o;
   o.control.method = method;
   o.control.start = start;
   o.control.budget = budget;
   o.planner = planner();
-  return o;
+  return SolverConfig::of_grid(CylindricalGrid{nr, 2 * nr, 2.0 * workload_radius() / nr}, o);
 }
 
 // The density turned by exactly one cell in phi: a[k][i] = b[k - 1][i], no interpolation error.
@@ -39,7 +38,7 @@ template <SolveMethod Method, StartMode Start, long Budget>
 void BM_CylindricalSolve(benchmark::State& state) {
   const PeakMemory memory;
   const int nr = static_cast<int>(state.range(0));
-  CylindricalSolver solver(bench_grid(nr), bench_options(Method, Start, Budget));
+  CylindricalSolver solver = make_concrete_solver<CylindricalSolver>(bench_config(nr, Method, Start, Budget));
   solver.load_profile(workload_disk());
   const std::vector<double> density(solver.density().begin(), solver.density().end());
   const std::vector<double> turned = turned_by_one_cell(density, nr, 2 * nr);
@@ -88,7 +87,7 @@ void register_benchmarks() {
 
 template <>
 diskgrav::CylindricalSolver diskgrav::bench::make_solver<diskgrav::CylindricalSolver>(int nr) {
-  return CylindricalSolver(bench_grid(nr), bench_options(SolveMethod::sor, StartMode::warm, 0));
+  return make_concrete_solver<CylindricalSolver>(bench_config(nr, SolveMethod::sor, StartMode::warm, 0));
 }
 
 int main(int argc, char** argv) { return diskgrav::bench::run(argc, argv, register_benchmarks); }

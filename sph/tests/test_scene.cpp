@@ -1,6 +1,7 @@
 // Scenes: the compiled-in default, overlays, --set resolution and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,8 +57,8 @@ TEST(Scene, FileAndSetOverrideInOrder) {
   EXPECT_EQ(s.sph.hydro.alpha, 2.0);
   // The merged text reproduces the scene.
   const Scene again = scene_from_text(s.text, {});
-  EXPECT_EQ(again.particles, 700);
-  EXPECT_EQ(again.solver, "cylindrical");
+  EXPECT_EQ(again.particles.count, 700);
+  EXPECT_EQ(again.gravity.solver_name(), "cylindrical");
   std::remove(path.c_str());
 }
 
@@ -98,4 +99,56 @@ TEST(Scene, BadInputNamesTheKey) {
   EXPECT_NE(input_error([&] { load_scene(broken, {}); }).find("diskgrav_scene_broken.toml:1"), std::string::npos);
   std::remove(bad.c_str());
   std::remove(broken.c_str());
+}
+
+// The committed scenes and the grids the study scripts (scripts/sph-*) set: the factory's rounding
+// (n = lround(2 half_width / cell), nr = lround(radius / hr), kept radius from the grid) gives the grid
+// and the kept radius the scene derived before (half_width - cell; floor(radius / hr) hr - 2 hr), bit
+// for bit, and the solver reports the same.
+TEST(Scene, FactoryRoundingKeepsEveryCommittedGrid) {
+  struct Case {
+    const char* scene;
+    std::vector<std::string> sets;
+    double length, spacing;  // half_width and cell, or radius and hr
+    int n;                   // cells across, or rings
+  };
+  const std::vector<Case> cases = {
+      {"default", {}, 4.0, 0.016, 500},
+      {"default", {"gravity.solver=cylindrical"}, 4.0, 0.02, 200},
+      {"fig-cartesian-h008", {}, 4.0, 0.008, 1000},
+      {"fig-cartesian-h016", {}, 4.0, 0.016, 500},
+      {"fig-cylindrical", {}, 4.0, 0.02, 200},
+      {"hot-disk", {}, 4.0, 0.05, 160},
+      {"hot-disk", {"gravity.solver=cylindrical"}, 4.0, 0.05, 80},
+      {"hot-disk", {"gravity.cell=0.025"}, 4.0, 0.025, 320},
+      {"hot-disk", {"gravity.cell=0.016"}, 4.0, 0.016, 500},
+      {"hot-disk", {"gravity.solver=cylindrical", "gravity.hr=0.02", "gravity.nphi=256"}, 4.0, 0.02, 200},
+      {"wave", {}, 4.0, 0.016, 500},
+      {"wave", {"gravity.cell=0.0625"}, 4.0, 0.0625, 128},
+      {"wave", {"gravity.cell=0.125"}, 4.0, 0.125, 64},
+      {"wave", {"gravity.cell=0.25"}, 4.0, 0.25, 32},
+      {"fig-cartesian-h016", {"gravity.cell=0.032"}, 4.0, 0.032, 250},
+      {"fig-cartesian-h016", {"gravity.cell=0.064", "gravity.half_width=4.032"}, 4.032, 0.064, 126},
+      {"fig-cartesian-h016", {"gravity.cell=0.085", "gravity.half_width=4.08"}, 4.08, 0.085, 96},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> sets = c.sets;
+    sets.push_back("gravity.threads=1");
+    const Scene s = load_scene(std::string(DISKGRAV_SCENES) + "/" + c.scene + ".toml", sets);
+    ASSERT_TRUE(s.gravity.solver) << c.scene;
+    const SolverConfig& g = *s.gravity.solver;
+    double old_kept = 0;
+    if (g.kind == SolverKind::cartesian) {
+      EXPECT_EQ(g.cartesian_grid.nx, c.n) << c.scene;
+      EXPECT_EQ(g.cartesian_grid.ny, c.n) << c.scene;
+      old_kept = c.length - c.spacing;
+    } else {
+      EXPECT_EQ(g.cylindrical_grid.nr, c.n) << c.scene;
+      EXPECT_EQ(std::floor(c.length / c.spacing), c.n) << c.scene << ": floor and lround differ";
+      old_kept = std::floor(c.length / c.spacing) * c.spacing - 2 * c.spacing;
+    }
+    EXPECT_EQ(g.kept_radius(), old_kept) << c.scene;
+    EXPECT_EQ(s.kept_radius(), old_kept) << c.scene;
+    EXPECT_EQ(make_solver(g)->kept_radius(), old_kept) << c.scene;
+  }
 }
