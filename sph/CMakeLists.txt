@@ -20,6 +20,7 @@ diskgrav_library(diskgrav_sph sph
   src/diagnostics.cpp
   src/snapshot.cpp
   src/simulation.cpp
+  src/time_series.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
 )
 target_link_libraries(diskgrav_sph PUBLIC diskgrav_solvers diskgrav_io nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX

@@ -20,6 +20,7 @@
 #include "diskgrav/fftw.hpp"
 #include "diskgrav/provenance.hpp"
 #include "diskgrav/sph/boundary_rings.hpp"
+#include "diskgrav/sph/time_series.hpp"
 
 namespace diskgrav::sph {
 
@@ -27,6 +28,47 @@ namespace {
 
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted = true; }
+
+// Diagnostics-only records each time t passes a multiple of diagnostics.every (the state is not
+// touched, so restarts stay exact).
+struct RecordTimes {
+  double every, next;
+  RecordTimes(double every, double t) : every(every), next(every > 0 ? (std::floor(t / every + 1e-9) + 1) * every : INFINITY) {}
+  // One test for "t has reached a record time", used both to write the record and to move past it:
+  // t summed from equal steps lands a rounding error short of a multiple of `every` (t = 2.4999...
+  // from dt = 0.002), and a stricter test for the write skipped every record from then on.
+  static bool reached(double t, double when) { return t >= when - 1e-12 * when; }
+  bool due(double t) const { return reached(t, next); }
+  void pass(double t) {
+    while (reached(t, next)) next += every;
+  }
+};
+
+// The progress line on stderr, every two seconds at most: t, step, dt, particles and the ETA.
+class ProgressLine {
+ public:
+  ProgressLine(bool on, double t_start) : on_(on), tty_(isatty(2)), t_start_(t_start) {}
+  bool due() {
+    now_ = std::chrono::steady_clock::now();
+    if (!on_ || now_ - last_ <= std::chrono::seconds(2)) return false;
+    last_ = now_;
+    return true;
+  }
+  void print(double t, double t_end, std::int64_t step, double dt, std::size_t particles) const {
+    const double wall = std::chrono::duration<double>(now_ - start_).count();
+    const double eta = t > t_start_ ? wall * (t_end - t) / (t - t_start_) : 0;
+    fmt::print(stderr, "{}sph: t = {:.4f} / {}  step {}  dt = {:.3e}  particles {}  ETA {:.0f} s{}", tty_ ? "\r" : "", t,
+               t_end, step, dt, particles, eta, tty_ ? "   " : "\n");
+  }
+  void finish() const {
+    if (on_ && tty_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool on_, tty_;
+  double t_start_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_, now_ = start_;
+};
 
 StepCriteria step_criteria(const Scene& s) {
   StepCriteria c;
@@ -266,19 +308,8 @@ void Simulation::write_output(const std::filesystem::path& out, const std::strin
                     {"iterations_per_step", state_.step ? double(state_.gravity_iterations) / state_.step : 0.0}};
   rec["drift"] = {{"energy", drift_energy()}, {"angular_momentum", drift_lz()}};
   rec["boundary"] = {{"lz", state_.boundary_lz}, {"energy", state_.boundary_energy}};  // fixed spin's take
-  // Growth rate of each ring amplitude since the previous output, ln(A / A_prev) / (t - t_prev).
   nlohmann::json& records = series_["records"];
-  std::vector<nlohmann::json> rates;
-  for (std::size_t k = 0; k < disk_.centres.size(); ++k) {
-    nlohmann::json g = nullptr;
-    if (!records.empty()) {
-      const double a0 = records.back()["ring_amplitude"][k], a1 = rec["ring_amplitude"][k];
-      const double t0 = records.back()["time"];
-      if (a0 > 0 && a1 > 0 && state_.time > t0) g = std::log(a1 / a0) / (state_.time - t0);
-    }
-    rates.push_back(g);
-  }
-  rec["ring_growth_rate"] = rates;
+  rec["ring_growth_rate"] = ring_growth_rates(records, rec, disk_.centres.size(), state_.time);
   records.push_back(std::move(rec));
   timers_.add("output", lap_seconds(t));  // the dump and write below fall under other_seconds
   series_["timing"].back() = timing_piece();
@@ -303,35 +334,18 @@ nlohmann::json Simulation::timing_piece() const {
           {"particle_updates_per_second", stepping > 0 ? timers_.particle_updates() / stepping : 0.0}};
 }
 
-RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
+void Simulation::start_series(const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   // The series: kept from an earlier run of this output folder up to the restart time.
-  const std::filesystem::path series_path = out / "diagnostics.json";
-  nlohmann::json kept = nlohmann::json::array(), timing = nlohmann::json::array();
-  if (state_.step > 0 && std::filesystem::exists(series_path)) {
-    std::ifstream in(series_path);
-    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (old.is_object() && old.contains("records"))
-      for (const auto& r : old["records"])
-        if (r.value("step", std::int64_t{-1}) <= state_.step) kept.push_back(r);
-    // and its t = 0 block (rings, particles, clamped fraction), which a snapshot does not hold all of,
-    // with the restart's own keys (restarted_from_time) added.
-    if (old.is_object() && old.contains("initial") && old["initial"].is_object()) {
-      nlohmann::json first = old["initial"];
-      first.update(initial_);
-      initial_ = std::move(first);
-    }
-    // and the timing pieces of the earlier calls, all of them (timing is not state: the steps a piece
-    // took past the restart point were run, whatever became of them).
-    if (old.is_object() && old.contains("timing") && old["timing"].is_array()) timing = old["timing"];
-  }
+  EarlierSeries kept;
+  if (state_.step > 0) kept = read_earlier_series(out / "diagnostics.json", state_.step, initial_);
   // This call's piece: its timers start now (initialise() used the same phases: not counted here).
   timers_ = PhaseTimers{};
   solver_timers_ = PhaseTimers{};
   piece_start_ = PhaseClock::now();
   piece_first_step_ = state_.step;
   piece_from_time_ = state_.time;
-  timing.push_back(nullptr);
+  kept.timing.push_back(nullptr);
   series_ = {{"scene", scene_.name},
              {"scene_toml", scene_.text},
              {"solver", gravity_.solver() ? std::string(gravity_.solver()->name()) : "none"},
@@ -339,24 +353,54 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
              {"provenance", to_json(collect_provenance(omp_get_max_threads()))},
              {"axes", diagnostics_.axes()},
              {"initial", initial_},
-             {"records", kept},
-             {"timing", timing}};
+             {"records", kept.records},
+             {"timing", kept.timing}};
   if (state_.step == 0) write_output(out, "snapshot_0000.h5");
+}
 
+std::optional<RunStatus> Simulation::stop_before_step(const std::filesystem::path& out) {
+  if (interrupted) {
+    message_ = fmt::format("interrupted at t = {:.6g} (step {}); every snapshot written is complete", state_.time,
+                           state_.step);
+    return RunStatus::interrupted;
+  }
+  if (scene_.run.max_steps > 0 && state_.step >= scene_.run.max_steps) {
+    write_output(out, "snapshot_stop.h5");
+    message_ = fmt::format("stopped at run.max_steps = {} (t = {:.6g}); snapshot_stop.h5 written", scene_.run.max_steps,
+                           state_.time);
+    return RunStatus::step_cap;
+  }
+  return std::nullopt;
+}
+
+bool Simulation::step_towards(double target) {
+  // Land on the output time exactly: the step that would reach or pass it is cut to it.
+  const double dt_free = next_time_step(particles_, criteria_);
+  const bool land = state_.time + dt_free >= target - 1e-12 * target;
+  step(land ? target - state_.time : dt_free);
+  if (land) state_.time = target;
+  return land;
+}
+
+bool Simulation::drifted(const std::filesystem::path& out, bool landed) {
+  const double de = drift_energy(), dl = drift_lz();
+  const RunSection& r = scene_.run;
+  if (de <= r.max_energy_drift && dl <= r.max_angmom_drift) return false;
+  if (!landed) write_output(out, "snapshot_stop.h5");
+  message_ = de > r.max_energy_drift
+                 ? fmt::format("total energy drifted by {:.3g} > run.max_energy_drift = {} at t = {:.6g} "
+                               "(set run.ignore_drift=true to go on)", de, r.max_energy_drift, state_.time)
+                 : fmt::format("angular momentum drifted by {:.3g} > run.max_angmom_drift = {} at t = {:.6g} "
+                               "(set run.ignore_drift=true to go on)", dl, r.max_angmom_drift, state_.time);
+  return true;
+}
+
+RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
+  start_series(out);
   interrupted = false;
   auto* previous = std::signal(SIGINT, on_interrupt);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_print = start;
-  const double t_start = state_.time;
-  const bool tty = isatty(2);
-  // Diagnostics-only records each time t passes a multiple of diagnostics.every (the state is not
-  // touched, so restarts stay exact).
-  const double every = scene_.diagnostics.every;
-  double next_record = every > 0 ? (std::floor(state_.time / every + 1e-9) + 1) * every : INFINITY;
-  // One test for "t has reached a record time", used both to write the record and to move past it:
-  // t summed from equal steps lands a rounding error short of a multiple of `every` (t = 2.4999...
-  // from dt = 0.002), and a stricter test for the write skipped every record from then on.
-  const auto reached = [&](double when) { return state_.time >= when - 1e-12 * when; };
+  ProgressLine line(progress, state_.time);
+  RecordTimes records(scene_.diagnostics.every, state_.time);
   // The next output time is the first one after t, found from the times themselves rather than
   // from the number of snapshots written: a restart may be given other outputs (--set run.outputs)
   // and must neither step back to an earlier time nor overwrite an earlier snapshot's number.
@@ -365,58 +409,29 @@ RunStatus Simulation::run(const std::filesystem::path& out, bool progress) {
   RunStatus status = RunStatus::finished;
   message_.clear();
   while (next < times_.size()) {
-    if (interrupted) {
-      status = RunStatus::interrupted;
-      message_ = fmt::format("interrupted at t = {:.6g} (step {}); every snapshot written is complete", state_.time,
-                             state_.step);
+    if (const std::optional<RunStatus> stop = stop_before_step(out)) {
+      status = *stop;
       break;
     }
-    if (scene_.run.max_steps > 0 && state_.step >= scene_.run.max_steps) {
-      write_output(out, "snapshot_stop.h5");
-      status = RunStatus::step_cap;
-      message_ = fmt::format("stopped at run.max_steps = {} (t = {:.6g}); snapshot_stop.h5 written", scene_.run.max_steps,
-                             state_.time);
-      break;
-    }
-    const double target = times_[next];
-    // Land on the output time exactly: the step that would reach or pass it is cut to it.
-    const double dt_free = next_time_step(particles_, criteria_);
-    const bool land = state_.time + dt_free >= target - 1e-12 * target;
-    step(land ? target - state_.time : dt_free);
+    const bool land = step_towards(times_[next]);
     if (land) {
-      state_.time = target;
       ++next;
       ++state_.output;
       write_output(out, fmt::format("snapshot_{:04d}.h5", state_.output));
-    } else if (reached(next_record)) {
+    } else if (records.due(state_.time)) {
       write_output(out, "");
     }
-    while (reached(next_record)) next_record += every;
-    if ((land || state_.step % 50 == 0) && !scene_.run.ignore_drift) {
-      const double de = drift_energy(), dl = drift_lz();
-      if (de > scene_.run.max_energy_drift || dl > scene_.run.max_angmom_drift) {
-        if (!land) write_output(out, "snapshot_stop.h5");
-        status = RunStatus::drift;
-        message_ = de > scene_.run.max_energy_drift
-                       ? fmt::format("total energy drifted by {:.3g} > run.max_energy_drift = {} at t = {:.6g} "
-                                     "(set run.ignore_drift=true to go on)", de, scene_.run.max_energy_drift, state_.time)
-                       : fmt::format("angular momentum drifted by {:.3g} > run.max_angmom_drift = {} at t = {:.6g} "
-                                     "(set run.ignore_drift=true to go on)", dl, scene_.run.max_angmom_drift, state_.time);
-        break;
-      }
+    records.pass(state_.time);
+    if ((land || state_.step % 50 == 0) && !scene_.run.ignore_drift && drifted(out, land)) {
+      status = RunStatus::drift;
+      break;
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last_print > std::chrono::seconds(2)) {
-      last_print = now;
-      const double wall = std::chrono::duration<double>(now - start).count();
-      const double eta = state_.time > t_start ? wall * (scene_.run.t_end - state_.time) / (state_.time - t_start) : 0;
-      fmt::print(stderr, "{}sph: t = {:.4f} / {}  step {}  dt = {:.3e}  particles {}  ETA {:.0f} s{}", tty ? "\r" : "",
-                 state_.time, scene_.run.t_end, state_.step, particles_.size() ? next_time_step(particles_, criteria_) : 0.0,
-                 particles_.size(), eta, tty ? "   " : "\n");
-    }
+    if (line.due())
+      line.print(state_.time, scene_.run.t_end, state_.step,
+                 particles_.size() ? next_time_step(particles_, criteria_) : 0.0, particles_.size());
   }
   std::signal(SIGINT, previous);
-  if (progress && tty) fmt::print(stderr, "\n");
+  line.finish();
   if (status == RunStatus::finished)
     message_ = fmt::format("t = {} reached in {} steps ({:.3g} particle updates per second); outputs in {}", state_.time,
                            state_.step, timing_piece()["particle_updates_per_second"].get<double>(), out.string());

@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -68,6 +69,14 @@ class Simulation {
   void remove_particles();
   // A snapshot named `file` (none if empty) and a diagnostics record, diagnostics.json rewritten.
   void write_output(const std::filesystem::path& out, const std::string& file);
+  // The steps of run(): the series of this call (an earlier one's kept on a restart) and the t = 0
+  // output; why not to step again (Ctrl-C, run.max_steps: its snapshot written); one step towards
+  // the output time `target`, landing on it exactly (returns whether it did); whether the drift
+  // exceeds the scene's bounds (a stop snapshot written unless the step landed on an output).
+  void start_series(const std::filesystem::path& out);
+  std::optional<RunStatus> stop_before_step(const std::filesystem::path& out);
+  bool step_towards(double target);
+  bool drifted(const std::filesystem::path& out, bool landed);
   // This run() call's timing piece, as it stands.
   nlohmann::json timing_piece() const;
   double drift_energy() const;
