@@ -220,68 +220,66 @@ Backend cylindrical_backend(const PotentialArgs& args, const SolverConfig& confi
   return b;
 }
 
-void run_potential(const PotentialArgs& args) {
-  // 1. Everything the run needs, checked before any work (on every rank alike: they read the same
-  // files; what only rank 0 does, such as the output folder check, it shares through on_root).
-  const H5File in = H5File::open_read(args.input);
-  const SolverKind kind = grid_kind(in, args.input);
-  const std::vector<std::size_t> shape = density_shape(in);
-  const std::vector<Vec2> points = read_points(args.sample);
-  std::unique_ptr<AtomicOutput> out;
-  on_root([&] { out = std::make_unique<AtomicOutput>(args.output); });  // checks the output folder now
-  const SolverConfig config = solver_config(args, kind, in, shape);
-  Backend backend =
-      config.kind == SolverKind::cartesian ? cartesian_backend(args, config) : cylindrical_backend(args, config);
+// What the solve gave: its reports and Phi, g at the sample points.
+struct Solved {
+  SolveReport report, accel_report;
+  std::vector<Vec2> points;
+  std::vector<double> phi_at;
+  std::vector<Vec2> g_at;
+};
+
+// --verbose: the solve's phases, a median of five more Cartesian solves (serially against the bare
+// FFTW pair) and the peak resident memory (per rank).
+void print_verbose(const PotentialArgs& args, const SolverConfig& config, Backend& backend,
+                   const std::vector<double>& sigma, const Solved& solved) {
   GravitySolver& solver = *backend.solver;
-  std::vector<double> sigma;
-  on_every_rank([&] { sigma = backend.read_density ? backend.read_density(in) : in.read_2d("/sigma").data; });
-
-  // 2. Solve.
-  solver.load_grid(sigma);  // refuses non-finite or negative sigma
-  const SolveReport report = solver.solve();
-  const SolveReport accel_report = solver.solve_accelerations();
-  std::vector<double> phi_at(points.size());
-  std::vector<Vec2> g_at(points.size());
-  solver.interpolate(points, phi_at, g_at);  // refuses points outside the grid
-
-  if (args.verbose) {
-    const bool print = world().root();
-    std::string phases;
-    for (std::size_t p = 0; p < report.phases; ++p)
-      phases += fmt::format("{}{} {:.4f}", p ? ", " : "", report.phase[p].name, report.phase[p].seconds);
-    if (print)
-      fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s; "
-                 "{} ranks\n", report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
-                 backend.setup_seconds, world().size);
-    if (config.kind == SolverKind::cartesian) {
-      // Median of five more solves of the same density (each consumes its load); serially also against
-      // the median of five bare pairs measured in this process with the same planner and threads.
-      std::vector<double> times;
-      for (int rep = 0; rep < 5; ++rep) {
-        solver.load_grid(sigma);
-        times.push_back(solver.solve().seconds);
-      }
-      std::sort(times.begin(), times.end());
-      if (backend.padded_nx == 0) {
-        if (print) fmt::print(stderr, "median of 5 solves {:.4f} s (slowest rank of {})\n", times[2], world().size);
-      } else {
-        const double pair = fftw_pair_seconds(config.cartesian.precision, static_cast<int>(backend.padded_nx),
-                                              static_cast<int>(backend.padded_ny), config.cartesian.planner,
-                                              args.threads);
-        if (print)
-          fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, "
-                     "median of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny,
-                     pair, times[2] / pair);
-      }
+  const SolveReport& report = solved.report;
+  const SolveReport& accel_report = solved.accel_report;
+  const bool print = world().root();
+  std::string phases;
+  for (std::size_t p = 0; p < report.phases; ++p)
+    phases += fmt::format("{}{} {:.4f}", p ? ", " : "", report.phase[p].name, report.phase[p].seconds);
+  if (print)
+    fmt::print(stderr, "solve {:.4f} s ({}); {} iterations, residual {:.2e}; accelerations {:.4f} s; setup {:.3f} s; "
+               "{} ranks\n", report.seconds, phases, report.iterations, report.residual, accel_report.seconds,
+               backend.setup_seconds, world().size);
+  if (config.kind == SolverKind::cartesian) {
+    // Median of five more solves of the same density (each consumes its load); serially also against
+    // the median of five bare pairs measured in this process with the same planner and threads.
+    std::vector<double> times;
+    for (int rep = 0; rep < 5; ++rep) {
+      solver.load_grid(sigma);
+      times.push_back(solver.solve().seconds);
     }
-    const std::vector<double> peaks = all_values(static_cast<double>(peak_rss_bytes()));
-    std::string per_rank;
-    for (double b : peaks) per_rank += (per_rank.empty() ? "" : ", ") + format_bytes(static_cast<std::size_t>(b));
-    if (print) fmt::print(stderr, "peak resident memory {}{}\n", world().distributed() ? "per rank " : "", per_rank);
+    std::sort(times.begin(), times.end());
+    if (backend.padded_nx == 0) {
+      if (print) fmt::print(stderr, "median of 5 solves {:.4f} s (slowest rank of {})\n", times[2], world().size);
+    } else {
+      const double pair = fftw_pair_seconds(config.cartesian.precision, static_cast<int>(backend.padded_nx),
+                                            static_cast<int>(backend.padded_ny), config.cartesian.planner,
+                                            args.threads);
+      if (print)
+        fmt::print(stderr, "median of 5 solves {:.4f} s; bare FFTW r2c + c2r pair on the padded {} x {} grid, "
+                   "median of 5: {:.4f} s; solve / pair = {:.2f}\n", times[2], backend.padded_nx, backend.padded_ny,
+                   pair, times[2] / pair);
+    }
   }
+  const std::vector<double> peaks = all_values(static_cast<double>(peak_rss_bytes()));
+  std::string per_rank;
+  for (double b : peaks) per_rank += (per_rank.empty() ? "" : ", ") + format_bytes(static_cast<std::size_t>(b));
+  if (print) fmt::print(stderr, "peak resident memory {}{}\n", world().distributed() ? "per rank " : "", per_rank);
+}
 
-  // 3. Write, on rank 0: everything into the temporary file, then one rename. A slab-distributed field
-  // is gathered to rank 0 one at a time, so rank 0 holds one whole field beyond its slab.
+// 3. Write, on rank 0: everything into the temporary file, then one rename. A slab-distributed field
+// is gathered to rank 0 one at a time, so rank 0 holds one whole field beyond its slab.
+void write_results(const PotentialArgs& args, const Backend& backend, const std::vector<std::size_t>& shape,
+                   const Solved& solved, AtomicOutput* out) {
+  const GravitySolver& solver = *backend.solver;
+  const SolveReport& report = solved.report;
+  const SolveReport& accel_report = solved.accel_report;
+  const std::vector<Vec2>& points = solved.points;
+  const std::vector<double>& phi_at = solved.phi_at;
+  const std::vector<Vec2>& g_at = solved.g_at;
   std::unique_ptr<H5File> f;
   on_root([&] { f = std::make_unique<H5File>(H5File::create(out->temp_path())); });
   auto write_field = [&](const std::string& name, std::span<const double> local) {
@@ -320,6 +318,32 @@ void run_potential(const PotentialArgs& args) {
     out->commit();
   });
 }
+
+void run_potential(const PotentialArgs& args) {
+  // 1. Everything the run needs, checked before any work (on every rank alike: they read the same
+  // files; what only rank 0 does, such as the output folder check, it shares through on_root).
+  const H5File in = H5File::open_read(args.input);
+  const SolverKind kind = grid_kind(in, args.input);
+  const std::vector<std::size_t> shape = density_shape(in);
+  const std::vector<Vec2> points = read_points(args.sample);
+  std::unique_ptr<AtomicOutput> out;
+  on_root([&] { out = std::make_unique<AtomicOutput>(args.output); });  // checks the output folder now
+  const SolverConfig config = solver_config(args, kind, in, shape);
+  Backend backend =
+      config.kind == SolverKind::cartesian ? cartesian_backend(args, config) : cylindrical_backend(args, config);
+  GravitySolver& solver = *backend.solver;
+  std::vector<double> sigma;
+  on_every_rank([&] { sigma = backend.read_density ? backend.read_density(in) : in.read_2d("/sigma").data; });
+
+  // 2. Solve.
+  solver.load_grid(sigma);  // refuses non-finite or negative sigma
+  Solved solved{solver.solve(), solver.solve_accelerations(), points, std::vector<double>(points.size()),
+                std::vector<Vec2>(points.size())};
+  solver.interpolate(points, solved.phi_at, solved.g_at);  // refuses points outside the grid
+  if (args.verbose) print_verbose(args, config, backend, sigma, solved);
+  write_results(args, backend, shape, solved, out.get());
+}
+
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "diskgrav/error.hpp"
@@ -58,6 +59,86 @@ void for_each_with_neighbours(const CellList& cells, const Particles& p, bool sy
 
 }  // namespace
 
+namespace {
+
+// A particle's candidate neighbours of one gather: indices, distances and masses, computed once.
+struct Candidates {
+  std::vector<std::size_t> nb;
+  std::vector<double> dist, mass;
+};
+
+// The smoothing length of one particle, with sigma and dsigma/dh at it (the last iteration's).
+struct SmoothingLength {
+  double h = 0, sigma = 0, dsigma_dh = 0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Newton on f(h) = sigma(h) - m eta^2 / h^2 over candidates within 1.1 h; gather again when h
+// outgrows them (a step changes h by far less). f' = dsigma/dh + 2 m eta^2 / h^3 > 0 away from
+// pathological configurations; steps are limited to a factor 1.3 either way. The candidates beyond h
+// add exact zeros, so the sums, and h, do not depend on the reach.
+SmoothingLength solve_smoothing_length(const CellList& cells, const Particles& p, std::size_t i, double target_m,
+                                       Candidates& c) {
+  const double xi = p.x[i], yi = p.y[i];
+  SmoothingLength r;
+  double h = p.h[i], s = 0, ds = 0;
+  for (int gather = 0; gather < 40 && !r.converged; ++gather) {
+    const double reach = 1.1 * h;
+    c.nb.clear();
+    cells.query(xi, yi, reach, false, c.nb);
+    c.dist.resize(c.nb.size());
+    c.mass.resize(c.nb.size());
+    for (std::size_t k = 0; k < c.nb.size(); ++k) {
+      const double dx = xi - p.x[c.nb[k]], dy = yi - p.y[c.nb[k]];
+      c.dist[k] = std::sqrt(dx * dx + dy * dy);
+      c.mass[k] = p.m[c.nb[k]];
+    }
+    for (int it = 0; it < 60; ++it) {
+      ++r.iterations;
+      s = 0;
+      ds = 0;
+      for (std::size_t k = 0; k < c.nb.size(); ++k) {
+        s += c.mass[k] * WendlandC2::w(c.dist[k], h);
+        ds += c.mass[k] * WendlandC2::dw_dh(c.dist[k], h);
+      }
+      const double t = target_m / (h * h);
+      const double f = s - t, fp = ds + 2 * t / h;
+      double hn = fp > 0 ? h - f / fp : (f > 0 ? h / 1.3 : h * 1.3);
+      hn = std::clamp(hn, h / 1.3, h * 1.3);
+      if (std::abs(hn - h) <= 1e-10 * h) {
+        r.converged = true;
+        break;
+      }
+      h = hn;
+      if (h > reach) break;  // gather again with the larger h
+    }
+  }
+  r.h = h;
+  r.sigma = s;
+  r.dsigma_dh = ds;
+  return r;
+}
+
+// sum_j m_j v_ij . grad_i W_ij and sum_j m_j v_ij x grad_i W_ij over the candidates within h (div v
+// and curl v times -sigma_i Omega_i).
+std::pair<double, double> velocity_sums(const Particles& p, std::size_t i, double h, const Candidates& c) {
+  double dv = 0, cv = 0;
+  for (std::size_t k = 0; k < c.nb.size(); ++k) {
+    const double r = c.dist[k];
+    if (r >= h || r == 0) continue;
+    const std::size_t j = c.nb[k];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+    const double g = WendlandC2::dw_dr(r, h) / r;
+    const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
+    dv += c.mass[k] * g * (vx * dx + vy * dy);
+    cv += c.mass[k] * g * (vx * dy - vy * dx);
+  }
+  return {dv, cv};
+}
+
+}  // namespace
+
 int Hydro::density(Particles& p) {
   const std::size_t n = p.size();
   if (n == 0) return 0;
@@ -70,68 +151,20 @@ int Hydro::density(Particles& p) {
   std::size_t failed = n;  // the first particle whose h did not converge (reported after the threads)
 #pragma omp parallel reduction(max : worst) reduction(min : failed)
   {
-    std::vector<std::size_t> nb;
-    std::vector<double> dist, mass;  // the candidates' distances and masses, computed once per gather
+    Candidates c;
 #pragma omp for schedule(dynamic, 128)
     for (std::size_t i = 0; i < n; ++i) {
-      const double xi = p.x[i], yi = p.y[i], target_m = p.m[i] * eta2;
-      double h = p.h[i], s = 0, ds = 0;
-      int iterations = 0;
-      bool converged = false;
-      // Newton on f(h) = sigma(h) - m eta^2 / h^2 over candidates within 1.1 h; gather again when h
-      // outgrows them (a step changes h by far less). f' = dsigma/dh + 2 m eta^2 / h^3 > 0 away from
-      // pathological configurations; steps are limited to a factor 1.3 either way. The candidates
-      // beyond h add exact zeros, so the sums, and h, do not depend on the reach.
-      for (int gather = 0; gather < 40 && !converged; ++gather) {
-        const double reach = 1.1 * h;
-        nb.clear();
-        cells_.query(xi, yi, reach, false, nb);
-        dist.resize(nb.size());
-        mass.resize(nb.size());
-        for (std::size_t k = 0; k < nb.size(); ++k) {
-          const double dx = xi - p.x[nb[k]], dy = yi - p.y[nb[k]];
-          dist[k] = std::sqrt(dx * dx + dy * dy);
-          mass[k] = p.m[nb[k]];
-        }
-        for (int it = 0; it < 60; ++it) {
-          ++iterations;
-          s = 0;
-          ds = 0;
-          for (std::size_t k = 0; k < nb.size(); ++k) {
-            s += mass[k] * WendlandC2::w(dist[k], h);
-            ds += mass[k] * WendlandC2::dw_dh(dist[k], h);
-          }
-          const double t = target_m / (h * h);
-          const double f = s - t, fp = ds + 2 * t / h;
-          double hn = fp > 0 ? h - f / fp : (f > 0 ? h / 1.3 : h * 1.3);
-          hn = std::clamp(hn, h / 1.3, h * 1.3);
-          if (std::abs(hn - h) <= 1e-10 * h) {
-            converged = true;
-            break;
-          }
-          h = hn;
-          if (h > reach) break;  // gather again with the larger h
-        }
-      }
-      if (!converged) failed = std::min(failed, i);
-      worst = std::max(worst, iterations);
-      // The converged h is the last iteration's, so s and ds are its sigma and dsigma/dh. Then div v
-      // and curl v (sigma_i div v_i = -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the
+      const SmoothingLength sl = solve_smoothing_length(cells_, p, i, p.m[i] * eta2, c);
+      if (!sl.converged) failed = std::min(failed, i);
+      worst = std::max(worst, sl.iterations);
+      // The converged h is the last iteration's, so sigma and dsigma/dh are its own. Then div v and
+      // curl v (sigma_i div v_i = -sum_j m_j v_ij . grad_i W_ij / Omega_i; curl likewise with the
       // cross product).
-      double dv = 0, cv = 0;
-      for (std::size_t k = 0; k < nb.size(); ++k) {
-        const double r = dist[k];
-        if (r >= h || r == 0) continue;
-        const std::size_t j = nb[k];
-        const double dx = xi - p.x[j], dy = yi - p.y[j];
-        const double g = WendlandC2::dw_dr(r, h) / r;
-        const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
-        dv += mass[k] * g * (vx * dx + vy * dy);
-        cv += mass[k] * g * (vx * dy - vy * dx);
-      }
+      const double h = sl.h, s = sl.sigma;
+      const auto [dv, cv] = velocity_sums(p, i, h, c);
       p.h[i] = h;
       p.sigma[i] = s;
-      p.omega[i] = 1 + h / (2 * s) * ds;
+      p.omega[i] = 1 + h / (2 * s) * sl.dsigma_dh;
       p.divv[i] = -dv / (p.omega[i] * s);
       p.curlv[i] = -cv / (p.omega[i] * s);
       p.pressure[i] = p.entropy[i] * std::pow(s, gamma);
