@@ -145,29 +145,20 @@ nlohmann::json Diagnostics::axes() const {
           {"jeans_c2", "T* = p*/sigma (the paper's Jeans length lambda_J = T*/(G sigma)); adiabatic waves see gamma* T*"}};
 }
 
-nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
-                                   const Tally& accreted, const Tally& lost, double time) const {
-  const RadialProfile prof = azimuthal_average(p, scene_.diagnostics.r_max, static_cast<int>(scene_.diagnostics.bins));
-  const FlowProfile flow = flow_profile(p, scene_.diagnostics.r_max, static_cast<int>(scene_.diagnostics.bins));
-  // Fourier amplitudes of the mass distribution per radial bin, m = 1..16.
+namespace {
+
+// Fourier amplitudes |sum m e^{-i m phi}| / (bin mass) of the mass distribution per radial bin of
+// [0, r_max), m = 1..16.
+nlohmann::json fourier_amplitudes(const Particles& p, double r_max, int fb) {
   constexpr int modes = 16;
-  const int fb = static_cast<int>(scene_.diagnostics.fourier_bins);
   std::vector<std::vector<std::complex<double>>> c(fb, std::vector<std::complex<double>>(modes, 0.0));
   std::vector<double> bin_mass(fb, 0.0);
-  double jeans_min = INFINITY;
-  std::size_t below = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = std::hypot(p.x[i], p.y[i]), phi = std::atan2(p.y[i], p.x[i]);
-    const int k = static_cast<int>(r / scene_.diagnostics.r_max * fb);
+    const int k = static_cast<int>(r / r_max * fb);
     if (k < fb) {
       bin_mass[k] += p.m[i];
       for (int m = 1; m <= modes; ++m) c[k][m - 1] += p.m[i] * std::polar(1.0, -m * phi);
-    }
-    const double cell = gravity.cell_size(p.x[i], p.y[i]);
-    if (cell > 0) {
-      const double cells = p.pressure[i] / (p.sigma[i] * p.sigma[i]) / cell;  // c^2 = T* = p*/sigma
-      jeans_min = std::min(jeans_min, cells);
-      below += cells < 4;
     }
   }
   nlohmann::json fourier = nlohmann::json::array();
@@ -177,18 +168,59 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       for (int m = 0; m < modes; ++m) a[m] = std::abs(c[k][m]) / bin_mass[k];
     fourier.push_back(a);
   }
-  // The spread of a per-particle quantity: min, median, 90th percentile, max (null without particles).
-  auto spread = [](std::vector<double> v) {
-    if (v.empty()) return nlohmann::json(nullptr);
-    std::sort(v.begin(), v.end());
-    return nlohmann::json{{"min", v.front()}, {"median", v[v.size() / 2]}, {"p90", v[v.size() * 9 / 10]},
-                          {"max", v.back()}};
-  };
-  const Budget b = particle_budget(p, hydro);
+  return fourier;
+}
+
+// The Jeans length c^2 / sigma (c^2 = T* = p*/sigma) in grid cells: its minimum (null without a grid)
+// and the fraction of particles below 4 cells.
+nlohmann::json jeans_cells(const Particles& p, const GravityCoupling& gravity) {
+  double jeans_min = INFINITY;
+  std::size_t below = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double cell = gravity.cell_size(p.x[i], p.y[i]);
+    if (cell > 0) {
+      const double cells = p.pressure[i] / (p.sigma[i] * p.sigma[i]) / cell;
+      jeans_min = std::min(jeans_min, cells);
+      below += cells < 4;
+    }
+  }
+  return {{"min", std::isfinite(jeans_min) ? nlohmann::json(jeans_min) : nlohmann::json(nullptr)},
+          {"fraction_below_4", p.size() ? static_cast<double>(below) / p.size() : 0.0}};
+}
+
+// The spread of a per-particle quantity: min, median, 90th percentile, max (null without particles).
+nlohmann::json spread(std::vector<double> v) {
+  if (v.empty()) return nlohmann::json(nullptr);
+  std::sort(v.begin(), v.end());
+  return nlohmann::json{{"min", v.front()}, {"median", v[v.size() / 2]}, {"p90", v[v.size() * 9 / 10]}, {"max", v.back()}};
+}
+
+nlohmann::json tally_json(const Tally& t) {
+  return nlohmann::json{{"count", t.count}, {"mass", t.mass}, {"px", t.px}, {"py", t.py}, {"lz", t.lz}, {"energy", t.energy}};
+}
+
+// Mass, momentum, angular momentum and energy: on the particles, removed, and their totals.
+void add_conservation(nlohmann::json& r, const Budget& b, const Tally& accreted, const Tally& lost) {
   const double removed_energy = accreted.energy + lost.energy;
-  auto tally_json = [](const Tally& t) {
-    return nlohmann::json{{"count", t.count}, {"mass", t.mass}, {"px", t.px}, {"py", t.py}, {"lz", t.lz}, {"energy", t.energy}};
-  };
+  r["mass"] = {{"particles", b.mass}, {"accreted", accreted.mass}, {"lost", lost.mass},
+               {"total", b.mass + accreted.mass + lost.mass}};
+  r["momentum"] = {{"px", b.px + accreted.px + lost.px}, {"py", b.py + accreted.py + lost.py},
+                   {"px_particles", b.px}, {"py_particles", b.py}};
+  r["angular_momentum"] = {{"particles", b.lz}, {"accreted", accreted.lz}, {"lost", lost.lz},
+                           {"total", b.lz + accreted.lz + lost.lz}};
+  r["energy"] = {{"kinetic", b.kinetic}, {"thermal", b.thermal}, {"potential", b.potential},
+                 {"removed", removed_energy}, {"total", b.energy() + removed_energy}};
+  r["accreted"] = tally_json(accreted);
+  r["lost"] = tally_json(lost);
+}
+
+}  // namespace
+
+nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const GravityCoupling& gravity,
+                                   const Tally& accreted, const Tally& lost, double time) const {
+  const DiagnosticsSection& d = scene_.diagnostics;
+  const RadialProfile prof = azimuthal_average(p, d.r_max, static_cast<int>(d.bins));
+  const FlowProfile flow = flow_profile(p, d.r_max, static_cast<int>(d.bins));
   nlohmann::json r = {
       {"time", time},
       {"particles", p.size()},
@@ -201,22 +233,12 @@ nlohmann::json Diagnostics::record(const Particles& p, const Hydro& hydro, const
       {"reynolds_r", flow.reynolds},
       {"torque_r", flow.torque},
       {"ring_amplitude", ring_amplitudes(prof, disk_)},
-      {"fourier", fourier},
+      {"fourier", fourier_amplitudes(p, d.r_max, static_cast<int>(d.fourier_bins))},
       {"clumps", clumps(p)},
-      {"mass", {{"particles", b.mass}, {"accreted", accreted.mass}, {"lost", lost.mass},
-                {"total", b.mass + accreted.mass + lost.mass}}},
-      {"momentum", {{"px", b.px + accreted.px + lost.px}, {"py", b.py + accreted.py + lost.py},
-                    {"px_particles", b.px}, {"py_particles", b.py}}},
-      {"angular_momentum", {{"particles", b.lz}, {"accreted", accreted.lz}, {"lost", lost.lz},
-                            {"total", b.lz + accreted.lz + lost.lz}}},
-      {"energy", {{"kinetic", b.kinetic}, {"thermal", b.thermal}, {"potential", b.potential},
-                  {"removed", removed_energy}, {"total", b.energy() + removed_energy}}},
-      {"accreted", tally_json(accreted)},
-      {"lost", tally_json(lost)},
-      {"jeans_cells", {{"min", std::isfinite(jeans_min) ? nlohmann::json(jeans_min) : nlohmann::json(nullptr)},
-                       {"fraction_below_4", p.size() ? static_cast<double>(below) / p.size() : 0.0}}},
+      {"jeans_cells", jeans_cells(p, gravity)},
       {"smoothing_support", spread(p.h)},
   };
+  add_conservation(r, particle_budget(p, hydro), accreted, lost);
   if (hydro.params().cullen_dehnen) r["viscosity_alpha"] = spread(p.alpha);
   return r;
 }
