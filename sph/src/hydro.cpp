@@ -57,10 +57,6 @@ void for_each_with_neighbours(const CellList& cells, const Particles& p, bool sy
   }
 }
 
-}  // namespace
-
-namespace {
-
 // A particle's candidate neighbours of one gather: indices, distances and masses, computed once.
 struct Candidates {
   std::vector<std::size_t> nb;

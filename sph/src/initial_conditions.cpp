@@ -120,53 +120,37 @@ void impose_wave(Particles& p, const Wave& wave) {
   curve.apply(p);
 }
 
-Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,
-                     PlacementReport& report) {
-  if (count == 0) throw InputError("particles.count must be positive");
-  // Cumulative mass table M(r) = int 2 pi r sigma dr by the trapezoid rule on a fine grid.
-  const std::size_t nt = 200000;
-  const double R = disk.radius, dr = (R - r_inner) / nt;
-  std::vector<double> rt(nt + 1), mt(nt + 1, 0.0);
-  for (std::size_t k = 0; k <= nt; ++k) rt[k] = r_inner + k * dr;
-  for (std::size_t k = 1; k <= nt; ++k)
-    mt[k] = mt[k - 1] + 0.5 * dr * 2 * std::numbers::pi * (rt[k - 1] * disk.sigma(rt[k - 1]) + rt[k] * disk.sigma(rt[k]));
-  const double total = mt[nt];
-  auto radius_of = [&](double mass) {  // inverse of M(r), linear between table points
-    const auto it = std::lower_bound(mt.begin(), mt.end(), mass);
-    if (it == mt.begin()) return rt[0];
-    if (it == mt.end()) return R;
-    const std::size_t k = static_cast<std::size_t>(it - mt.begin());
-    const double f = (mass - mt[k - 1]) / (mt[k] - mt[k - 1]);
-    return rt[k - 1] + f * dr;
-  };
-  const double m = total / static_cast<double>(count);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> phase(0.0, 1.0);
-  Particles p;
-  std::vector<double> xs, ys;
-  double inner_mass = 0;  // M at the inner edge of the next ring's annulus
-  report = {};
-  while (total - inner_mass > 0.5 * m) {
-    const double r_edge = radius_of(inner_mass);
-    // Ring spacing: the local interparticle distance sqrt(m / sigma) at the ring's centre.
-    double d = std::sqrt(m / std::max(disk.sigma(r_edge), 1e-300));
-    for (int it = 0; it < 3; ++it) d = std::sqrt(m / std::max(disk.sigma(std::min(r_edge + d / 2, R)), 1e-300));
-    const double rc = std::min(r_edge + d / 2, R);
-    std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2 * std::numbers::pi * rc / d)));
-    // The annulus holds n m; the last ring takes what is left.
-    const double left = total - inner_mass;
-    if (n * m > left) n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(left / m)));
-    // Place the ring at its annulus's mass median.
-    const double r_ring = radius_of(inner_mass + 0.5 * std::min(n * m, left));
-    const double offset = phase(rng);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double phi = 2 * std::numbers::pi * (k + offset) / n;
-      xs.push_back(r_ring * std::cos(phi));
-      ys.push_back(r_ring * std::sin(phi));
-    }
-    inner_mass += n * m;
-    ++report.rings;
+namespace {
+
+// Cumulative mass table M(r) = int 2 pi r sigma dr by the trapezoid rule on a fine grid of
+// [r_inner, R], and its inverse, linear between table points.
+class MassTable {
+ public:
+  MassTable(const DiskModel& disk, double r_inner) : R_(disk.radius), dr_((R_ - r_inner) / nt), rt_(nt + 1), mt_(nt + 1, 0.0) {
+    for (std::size_t k = 0; k <= nt; ++k) rt_[k] = r_inner + k * dr_;
+    for (std::size_t k = 1; k <= nt; ++k)
+      mt_[k] = mt_[k - 1] + 0.5 * dr_ * 2 * std::numbers::pi * (rt_[k - 1] * disk.sigma(rt_[k - 1]) + rt_[k] * disk.sigma(rt_[k]));
   }
+  double total() const { return mt_[nt]; }
+  double radius_of(double mass) const {
+    const auto it = std::lower_bound(mt_.begin(), mt_.end(), mass);
+    if (it == mt_.begin()) return rt_[0];
+    if (it == mt_.end()) return R_;
+    const std::size_t k = static_cast<std::size_t>(it - mt_.begin());
+    const double f = (mass - mt_[k - 1]) / (mt_[k] - mt_[k - 1]);
+    return rt_[k - 1] + f * dr_;
+  }
+
+ private:
+  static constexpr std::size_t nt = 200000;
+  double R_, dr_;
+  std::vector<double> rt_, mt_;
+};
+
+// Equal-mass particles at (xs, ys) carrying `total`, with h = eta sqrt(m / sigma) of the model.
+Particles particles_at(const std::vector<double>& xs, const std::vector<double>& ys, double total, double eta,
+                       const DiskModel& disk) {
+  Particles p;
   const std::size_t np = xs.size();
   p.resize(np);
   const double mp = total / static_cast<double>(np);  // exact total mass on the particles
@@ -178,13 +162,58 @@ Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, d
     const double r = std::hypot(xs[i], ys[i]);
     p.h[i] = eta * std::sqrt(mp / std::max(disk.sigma(r), 0.05 * disk.sigma0()));
   }
-  report.mass_placed = total;
-  // The disk's mass inside r_inner (not placed: it would be accreted at once).
+  return p;
+}
+
+// The disk's mass inside r_inner (not placed: it would be accreted at once).
+double mass_inside(const DiskModel& disk, double r_inner) {
   const int ni = 1000;
+  double mass = 0;
   for (int k = 0; k < ni; ++k) {
     const double r = (k + 0.5) * r_inner / ni;
-    report.mass_not_placed += 2 * std::numbers::pi * r * disk.sigma(r) * r_inner / ni;
+    mass += 2 * std::numbers::pi * r * disk.sigma(r) * r_inner / ni;
   }
+  return mass;
+}
+
+}  // namespace
+
+Particles place_disk(const DiskModel& disk, std::size_t count, double r_inner, double eta, unsigned long long seed,
+                     PlacementReport& report) {
+  if (count == 0) throw InputError("particles.count must be positive");
+  const double R = disk.radius;
+  const MassTable table(disk, r_inner);
+  const double total = table.total();
+  const double m = total / static_cast<double>(count);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  std::vector<double> xs, ys;
+  double inner_mass = 0;  // M at the inner edge of the next ring's annulus
+  report = {};
+  while (total - inner_mass > 0.5 * m) {
+    const double r_edge = table.radius_of(inner_mass);
+    // Ring spacing: the local interparticle distance sqrt(m / sigma) at the ring's centre.
+    double d = std::sqrt(m / std::max(disk.sigma(r_edge), 1e-300));
+    for (int it = 0; it < 3; ++it) d = std::sqrt(m / std::max(disk.sigma(std::min(r_edge + d / 2, R)), 1e-300));
+    const double rc = std::min(r_edge + d / 2, R);
+    std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2 * std::numbers::pi * rc / d)));
+    // The annulus holds n m; the last ring takes what is left.
+    const double left = total - inner_mass;
+    if (n * m > left) n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(left / m)));
+    // Place the ring at its annulus's mass median.
+    const double r_ring = table.radius_of(inner_mass + 0.5 * std::min(n * m, left));
+    const double offset = phase(rng);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double phi = 2 * std::numbers::pi * (k + offset) / n;
+      xs.push_back(r_ring * std::cos(phi));
+      ys.push_back(r_ring * std::sin(phi));
+    }
+    inner_mass += n * m;
+    ++report.rings;
+  }
+  Particles p = particles_at(xs, ys, total, eta, disk);
+  report.mass_placed = total;
+  report.mass_not_placed += mass_inside(disk, r_inner);
   return p;
 }
 
