@@ -135,6 +135,45 @@ void Simulation::remove_particles() {
   if (particles_.size() == 0) throw SolveError("every particle has left the simulation");
 }
 
+void Simulation::start_state(const PlacementReport& placed) {
+  // The run starts at step 0 with what the placement measured: the rim clamped, the boundary load of
+  // the final force pass, the mass not placed, and the conserved totals to measure drift against.
+  const double clamped = state_.rim_clamped_mass;
+  const std::int64_t clamped_count = state_.rim_clamped_count;
+  const BoundaryLoad load{state_.boundary_torque, state_.boundary_power};
+  state_ = RunState{};
+  state_.boundary_torque = load.torque;
+  state_.boundary_power = load.power;
+  state_.rim_clamped_mass = clamped;
+  state_.rim_clamped_count = clamped_count;
+  state_.mass_not_placed = placed.mass_not_placed;
+  const Budget b = particle_budget(particles_, hydro_);
+  state_.energy0 = b.energy();
+  state_.lz0 = b.lz;
+}
+
+nlohmann::json Simulation::initial_block(const PlacementReport& placed, bool balanced, std::int64_t held,
+                                         std::int64_t held_outer) const {
+  const Particles& p = particles_;
+  const double clamped = state_.rim_clamped_mass;
+  nlohmann::json initial = {{"rings", placed.rings},
+                            {"rings_balanced", balanced},
+                            {"particles", p.size()},
+                            {"particle_mass", p.m.empty() ? 0.0 : p.m[0]},
+                            {"mass_on_particles", placed.mass_placed},
+                            {"mass_inside_accretion_radius_not_placed", placed.mass_not_placed},
+                            {"rim_clamped_mass", clamped},
+                            {"rim_clamped_count", state_.rim_clamped_count},
+                            {"rim_clamped_fraction", clamped / placed.mass_placed},
+                            {"inner_boundary_held", held},
+                            {"outer_boundary_held", held_outer}};
+  if (glass_.steps > 0)
+    initial["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
+                        {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},
+                        {"sigma_rms_glass", glass_.rms_glass}};
+  return initial;
+}
+
 void Simulation::initialise() {
   const auto start = PhaseClock::now();
   // A warm-started solve is only as good as its start: the initial state is solved exactly (the
@@ -169,33 +208,8 @@ void Simulation::initialise() {
       scene_.sph.outer_boundary > 0 ? hold_outside(p, scene_.disk.radius - scene_.sph.outer_boundary) : 0;
   compute_forces();
   if (cylinder) cylinder->set_control(run_control);
-  const double clamped = state_.rim_clamped_mass;
-  const std::int64_t clamped_count = state_.rim_clamped_count;
-  const BoundaryLoad load{state_.boundary_torque, state_.boundary_power};
-  state_ = RunState{};
-  state_.boundary_torque = load.torque;
-  state_.boundary_power = load.power;
-  state_.rim_clamped_mass = clamped;
-  state_.rim_clamped_count = clamped_count;
-  state_.mass_not_placed = placed.mass_not_placed;
-  const Budget b = particle_budget(p, hydro_);
-  state_.energy0 = b.energy();
-  state_.lz0 = b.lz;
-  initial_ = {{"rings", placed.rings},
-              {"rings_balanced", !smooth},
-              {"particles", p.size()},
-              {"particle_mass", p.m.empty() ? 0.0 : p.m[0]},
-              {"mass_on_particles", placed.mass_placed},
-              {"mass_inside_accretion_radius_not_placed", placed.mass_not_placed},
-              {"rim_clamped_mass", clamped},
-              {"rim_clamped_count", clamped_count},
-              {"rim_clamped_fraction", clamped / placed.mass_placed},
-              {"inner_boundary_held", held},
-              {"outer_boundary_held", held_outer}};
-  if (glass_.steps > 0)
-    initial_["glass"] = {{"steps", glass_.steps}, {"moving_fraction", glass_.moving_fraction},
-                         {"sigma_rms_lattice", glass_.rms_lattice}, {"sigma_rms_jittered", glass_.rms_jittered},
-                         {"sigma_rms_glass", glass_.rms_glass}};
+  start_state(placed);
+  initial_ = initial_block(placed, !smooth, held, held_outer);
   placement_seconds_ = std::chrono::duration<double>(PhaseClock::now() - start).count();
 }
 

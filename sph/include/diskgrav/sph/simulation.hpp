@@ -66,6 +66,11 @@ class Simulation {
   // velocities of rotational equilibrium with the code's own forces (v_phi^2 clamped at 0 where
   // pressure wins, tallied in state_).
   PlacementReport place_in_equilibrium(const DiskModel& disk);
+  // After placement: the run state at step 0 (placement's measurements kept) and the t = 0 block of
+  // the series (rings, particles, clamped rim, held boundary particles, glass).
+  void start_state(const PlacementReport& placed);
+  nlohmann::json initial_block(const PlacementReport& placed, bool balanced, std::int64_t held,
+                               std::int64_t held_outer) const;
   void remove_particles();
   // A snapshot named `file` (none if empty) and a diagnostics record, diagnostics.json rewritten.
   void write_output(const std::filesystem::path& out, const std::string& file);
