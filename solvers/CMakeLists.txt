@@ -37,6 +37,7 @@ if(DISKGRAV_TESTS)
     SOURCES tests/test_green_kernel.cpp tests/test_cartesian_solver.cpp tests/test_cloud_in_cell.cpp
             tests/test_cylindrical_accuracy.cpp tests/test_cylindrical_iteration.cpp
             tests/test_multipole_boundary.cpp tests/test_cylindrical_cic.cpp tests/test_cylindrical_input.cpp
+            tests/test_solver_factory.cpp
     LIBS diskgrav_solvers diskgrav_validation)
   # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else.
   diskgrav_add_gtest(solvers_alloc_tests

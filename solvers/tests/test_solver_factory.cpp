@@ -1,0 +1,88 @@
+// The solver factory: the grids its named constructors derive, its refusals, and that both ways of
+// building a solver give the same domain.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
+
+using namespace diskgrav;
+
+namespace {
+
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+CartesianOptions quick_cartesian() {
+  CartesianOptions o;
+  o.planner = Planner::estimate;
+  o.threads = 1;
+  return o;
+}
+
+CylindricalOptions quick_cylindrical() {
+  CylindricalOptions o;
+  o.planner = Planner::estimate;
+  o.threads = 1;
+  return o;
+}
+
+}  // namespace
+
+TEST(SolverFactory, SquareAndCylinderDeriveTheGridOnce) {
+  const SolverConfig sq = SolverConfig::square(4.0, 0.05, quick_cartesian());
+  EXPECT_EQ(sq.kind, SolverKind::cartesian);
+  EXPECT_EQ(sq.cartesian_grid.nx, 160);
+  EXPECT_EQ(sq.cartesian_grid.x0, -4.0);
+  EXPECT_EQ(sq.cell_size(), 0.05);
+  EXPECT_EQ(sq.kept_radius(), 4.0 - 0.05);
+  // nr = lround(radius / hr): 3.999 / 0.02 = 199.95 gives 200 rings, R = 4.0 (floor would give 199).
+  const SolverConfig cyl = SolverConfig::cylinder(3.999, 0.02, 16, quick_cylindrical());
+  EXPECT_EQ(cyl.cylindrical_grid.nr, 200);
+  EXPECT_EQ(cyl.cell_size(), 0.02);
+  EXPECT_EQ(cyl.kept_radius(), 200 * 0.02 - 2 * 0.02);
+}
+
+TEST(SolverFactory, SolversReportTheConfigsDomain) {
+  const SolverConfig sq = SolverConfig::square(1.0, 0.125, quick_cartesian());
+  const auto cart = make_solver(sq);
+  EXPECT_EQ(cart->name(), "cartesian");
+  EXPECT_EQ(cart->kept_radius(), sq.kept_radius());
+  EXPECT_EQ(cart->cell_size({0.3, 0.4}), 0.125);
+  const CartesianSolver concrete = make_concrete_solver<CartesianSolver>(sq);
+  EXPECT_EQ(concrete.grid().nx, 16);
+  const SolverConfig cyl = SolverConfig::cylinder(1.0, 0.0625, 16, quick_cylindrical());
+  const auto c = make_solver(cyl);
+  EXPECT_EQ(c->name(), "cylindrical");
+  EXPECT_EQ(c->kept_radius(), 1.0 - 0.125);
+  // max(hr, r hphi): at r = 1, hphi = 2 pi / 16 > hr.
+  EXPECT_DOUBLE_EQ(c->cell_size({0.6, 0.8}), 2 * 3.141592653589793 / 16);
+  EXPECT_EQ(c->cell_size({0, 0}), 0.0625);
+}
+
+TEST(SolverFactory, RefusesBadFieldsByName) {
+  EXPECT_NE(input_error([] { SolverConfig::square(4.0, 0.03); }).find("must divide"), std::string::npos);
+  EXPECT_NE(input_error([] { SolverConfig::square(4.0, 8.0 / 3); }).find("even number"), std::string::npos);
+  SolverConfig c = SolverConfig::cylinder(1.0, 0.0625, 16, quick_cylindrical());
+  c.cylindrical.omega = 2.0;
+  EXPECT_NE(input_error([&] { c.validate(); }).find("omega"), std::string::npos);
+  c.cylindrical.omega = 0;
+  c.cylindrical.control.tol = 0;
+  EXPECT_NE(input_error([&] { c.validate(); }).find("tolerance"), std::string::npos);
+  c.cylindrical.control.tol = 1e-8;
+  c.cylindrical.threads = -1;
+  EXPECT_NE(input_error([&] { c.validate(); }).find("threads"), std::string::npos);
+  EXPECT_NE(input_error([] { parse_solver_kind("spectral"); }).find("known: cartesian, cylindrical"), std::string::npos);
+  // The concrete type must be the config's kind and precision.
+  const SolverConfig sq = SolverConfig::square(1.0, 0.125, quick_cartesian());
+  EXPECT_NE(input_error([&] { make_concrete_solver<CylindricalSolver>(sq); }).find("cartesian"), std::string::npos);
+  EXPECT_NE(input_error([&] { make_concrete_solver<CartesianSolverSingle>(sq); }).find("double"), std::string::npos);
+}
