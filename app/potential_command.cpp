@@ -30,15 +30,15 @@ namespace diskgrav {
 namespace {
 
 struct PotentialArgs {
-  std::string input, output, sample, kernel = "lattice", accel = "fd", planner = "measure", precision = "double";
+  std::string input, output, sample;
+  SolverNames names;  // --kernel --accel --precision --planner --method, parsed by the factory
   std::string transform;  // distributed Cartesian transform; given: distributed even on one rank
   double softening = 0;
   int threads = 0;
   bool verbose = false;
   // Cylindrical options (issue text: --nz --zmax --multipole-order --omega --tol --max-iter --budget
   // --method --cold --softening) are bound straight into config.cylindrical; the density file gives
-  // the kind and the grid, the named options their enums (solver_config).
-  std::string method = "sor";
+  // the kind and the grid, the factory the named options' enums (solver_config).
   bool cold = false;
   SolverConfig config;
 };
@@ -109,19 +109,13 @@ SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5F
   if (kind == SolverKind::cartesian) {
     const CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
                              finite_attribute(in, "y0"), positive_attribute(in, "hx"), positive_attribute(in, "hy")};
-    CartesianOptions& o = c.cartesian;
-    o.kernel = parse_kernel(args.kernel, args.softening);
-    o.accel = parse_accel(args.accel);
-    o.planner = parse_planner(args.planner);
-    o.threads = args.threads;
-    o.precision = parse_precision(args.precision);
-    c = SolverConfig::of_grid(grid, o);
+    c.cartesian.kernel.softening = args.softening;
+    c.cartesian.threads = args.threads;
+    c = SolverConfig::of_grid(grid, c.cartesian);
   } else {
     CylindricalOptions& o = c.cylindrical;
     o.softening = args.softening;
     o.threads = args.threads;
-    o.planner = parse_planner(args.planner);
-    o.control.method = parse_solve_method(args.method);
     o.control.start = args.cold ? StartMode::cold : StartMode::warm;
 #ifdef DISKGRAV_HAVE_MPI
     if (world().distributed()) o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
@@ -129,6 +123,7 @@ SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5F
     c = SolverConfig::of_grid(CylindricalGrid{static_cast<int>(shape[1]), static_cast<int>(shape[0]),
                                               positive_attribute(in, "hr")}, o);
   }
+  c.set_names(args.names);
   c.validate();
   return c;
 }
@@ -305,7 +300,7 @@ void write_results(const PotentialArgs& args, const Backend& backend, const std:
     f->attribute("solver", std::string(solver.name()));
     f->attribute("options", solver.options());
     f->attribute("sampling", std::string(sampling_name(solver.sampling())));
-    f->attribute("planner", args.planner);
+    f->attribute("planner", args.names.planner);
     f->attribute("iterations", static_cast<std::int64_t>(report.iterations));
     f->attribute("residual", report.residual);
     f->attribute("converged", static_cast<std::int64_t>(report.converged ? 1 : 0));
@@ -356,7 +351,7 @@ void add_potential_command(CLI::App& app) {
       ->required();
   cmd->add_option("--output", args->output, "potential file, written atomically")->required();
   cmd->add_option("--threads", args->threads, "threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--planner", args->planner, "FFTW planner: estimate, measure, patient, exhaustive, wisdom-only")
+  cmd->add_option("--planner", args->names.planner, "FFTW planner: estimate, measure, patient, exhaustive, wisdom-only")
       ->capture_default_str();
   cmd->add_option("--sample", args->sample, "points file: /points [n][2]; adds /phi_at and /g_at");
   cmd->add_option("--softening", args->softening,
@@ -369,11 +364,11 @@ void add_potential_command(CLI::App& app) {
                   "half through each transpose, measured faster: docs/mpi.md); default half under mpirun with more than "
                   "one rank; given with one rank it runs the distributed solver there too");
   auto* cart = "Cartesian grids";
-  cmd->add_option("--kernel", args->kernel, "paper, cell-average, integrated, lattice, softened")
+  cmd->add_option("--kernel", args->names.kernel, "paper, cell-average, integrated, lattice, softened")
       ->capture_default_str()->group(cart);
-  cmd->add_option("--accel", args->accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
+  cmd->add_option("--accel", args->names.accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
       ->capture_default_str()->group(cart);
-  cmd->add_option("--precision", args->precision, "transforms in double (fftw) or single (fftwf) precision")
+  cmd->add_option("--precision", args->names.precision, "transforms in double (fftw) or single (fftwf) precision")
       ->capture_default_str()->group(cart);
   auto* cyl = "Cylindrical grids";
   cmd->add_option("--nz", args->config.cylindrical.nz, "cells above the plane (default: zmax / hr)")->group(cyl);
@@ -386,7 +381,7 @@ void add_potential_command(CLI::App& app) {
   cmd->add_option("--max-iter", args->config.cylindrical.control.max_iter, "sweeps per harmonic before the solve fails")
       ->capture_default_str()->group(cyl);
   cmd->add_option("--budget", args->config.cylindrical.control.budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
-  cmd->add_option("--method", args->method, "sor or direct")->capture_default_str()->group(cyl);
+  cmd->add_option("--method", args->names.method, "sor or direct")->capture_default_str()->group(cyl);
   cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl);
   cmd->callback([args] { run_potential(*args); });
 }

@@ -48,6 +48,18 @@ SolverConfig SolverConfig::of_grid(const CylindricalGrid& grid, const Cylindrica
   return c;
 }
 
+void SolverConfig::set_names(const SolverNames& names) {
+  if (kind == SolverKind::cartesian) {
+    cartesian.kernel = parse_kernel(names.kernel, cartesian.kernel.softening);
+    cartesian.accel = parse_accel(names.accel);
+    cartesian.planner = parse_planner(names.planner);
+    cartesian.precision = parse_precision(names.precision);
+  } else {
+    cylindrical.planner = parse_planner(names.planner);
+    cylindrical.control.method = parse_solve_method(names.method);
+  }
+}
+
 void SolverConfig::validate() const {
   if (kind == SolverKind::cartesian) {
     cartesian_grid.validate();

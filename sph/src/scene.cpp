@@ -278,18 +278,17 @@ GravitySection read_gravity(const Reader& r) {
   GravitySection g;
   if (solver == "none") return g;
   try {
-    const Planner planner = parse_planner(r.str("gravity.planner"));
+    SolverNames names;
+    names.planner = r.str("gravity.planner");
+    names.kernel = r.str("gravity.kernel");
+    names.accel = r.str("gravity.accel");
     if (parse_solver_kind(solver) == SolverKind::cartesian) {
       CartesianOptions o;
-      o.kernel = parse_kernel(r.str("gravity.kernel"));
-      o.accel = parse_accel(r.str("gravity.accel"));
       o.threads = static_cast<int>(threads);
-      o.planner = planner;
       g.solver = SolverConfig::square(half_width, cell, o);
     } else {
       CylindricalOptions o;
       o.threads = static_cast<int>(threads);
-      o.planner = planner;
       o.control.start = StartMode::warm;  // from the previous step's solution
       if (mode == "budget") {
         o.control.budget = budget;
@@ -299,6 +298,7 @@ GravitySection read_gravity(const Reader& r) {
       }
       g.solver = SolverConfig::cylinder(radius, hr, static_cast<int>(nphi), o);
     }
+    g.solver->set_names(names);
     g.solver->validate();
   } catch (const InputError& e) {
     throw InputError(fmt::format("scene: gravity ({}): {}", solver, e.what()));

@@ -2,11 +2,12 @@
 // and its typed options; make_solver() builds it behind the GravitySolver interface, and
 // make_concrete_solver<T>() as its concrete type for timed loops without a virtual call. The grid is
 // derived from the caller's lengths here and only here (named constructors), so a solver's domain and
-// the config's kept_radius() / cell_size() agree by construction. Option names given as strings (CLI,
-// scene files) are turned into the options' enums by parse_solver_kind and the parse_* of each option's
-// own header, once, while reading; SolverConfig holds no strings.
+// the config's kept_radius() / cell_size() agree by construction. Option names given as strings (CLI
+// flags, scene keys) are turned into the options' enums here only (parse_solver_kind,
+// SolverConfig::set_names), once, while reading; SolverConfig holds no strings.
 #pragma once
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "diskgrav/cartesian_solver.hpp"
@@ -18,6 +19,11 @@ namespace diskgrav {
 enum class SolverKind { cartesian, cylindrical };
 SolverKind parse_solver_kind(std::string_view name);  // "cartesian", "cylindrical"; InputError otherwise
 std::string_view solver_kind_name(SolverKind kind);
+
+// The options a user names (CLI flags, scene keys), as given.
+struct SolverNames {
+  std::string kernel = "lattice", accel = "fd", precision = "double", planner = "measure", method = "sor";
+};
 
 struct SolverConfig {
   SolverKind kind = SolverKind::cartesian;
@@ -36,6 +42,11 @@ struct SolverConfig {
   // grid's radius is nr hr) and nphi cells around.
   static SolverConfig cylinder(double radius, double hr, int nphi, const CylindricalOptions& options = {});
   static SolverConfig of_grid(const CylindricalGrid& grid, const CylindricalOptions& options = {});
+
+  // Parses the names that `kind` uses into its options (Cartesian: kernel, with the softening already
+  // in cartesian.kernel.softening, accel, precision, planner; cylindrical: planner, method); the
+  // other backend's names are not looked at. InputError naming the known values.
+  void set_names(const SolverNames& names);
 
   // Throws InputError with one message per bad field: the grid, threads, and for the cylinder the
   // vertical domain, the solve control and omega. The solvers' constructors check the rest (memory).
