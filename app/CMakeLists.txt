@@ -41,3 +41,19 @@ if(DISKGRAV_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 180)
 endif()
+
+if(DISKGRAV_TESTS)
+  # Reliability (docs/reliability.md): a full disk by fault injection (the enospc_shim library, preloaded)
+  # and on a small tmpfs where mounting one works; real signals mid-write; thread counts above the cores.
+  add_library(enospc_shim MODULE tests/enospc_shim.c)
+  target_link_libraries(enospc_shim PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(enospc_shim PROPERTIES PREFIX "" C_STANDARD 11)
+  add_test(NAME cli_full_disk
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_full_disk.py $<TARGET_FILE:diskgrav>
+                   $<TARGET_FILE:enospc_shim> ${PROJECT_SOURCE_DIR}/scenes)
+  add_test(NAME cli_signals
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_signals.py $<TARGET_FILE:diskgrav>)
+  add_test(NAME cli_threads
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_threads.py $<TARGET_FILE:diskgrav>)
+  set_tests_properties(cli_full_disk cli_signals cli_threads PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=2")
+endif()

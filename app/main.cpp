@@ -1,5 +1,6 @@
 // diskgrav: one program, every harness a subcommand. Errors are one line on stderr and an exit code:
-// 2 for bad input, 3 for a solve that cannot be trusted, 1 for anything else. Under mpirun every rank
+// 2 for bad input, 3 for a solve that cannot be trusted, 1 for an environment failure (a full disk,
+// with the system's reason) and anything else (docs/reliability.md). Under mpirun every rank
 // runs the command (docs/mpi.md); an error on any rank is every rank's, printed once by rank 0.
 // `diskgrav --version` prints the provenance every result file carries (docs/design.md "Files").
 #include <CLI/CLI.hpp>
@@ -74,6 +75,9 @@ int main(int argc, char** argv) {
   } catch (const diskgrav::SolveError& e) {
     if (print) std::fprintf(stderr, "diskgrav: solve failed: %s\n", e.what());
     return 3;
+  } catch (const diskgrav::EnvironmentError& e) {
+    if (print) std::fprintf(stderr, "diskgrav: error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     if (print) std::fprintf(stderr, "diskgrav: error: %s\n", e.what());
     return 1;

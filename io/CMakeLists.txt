@@ -4,6 +4,7 @@
 diskgrav_library(diskgrav_io io
   src/h5_file.cpp
   src/atomic_output.cpp
+  src/temp_registry.cpp
   src/provenance.cpp
   ${DISKGRAV_BUILD_INFO_CPP}
 )
@@ -14,6 +15,6 @@ target_link_libraries(diskgrav_io PUBLIC diskgrav_solvers nlohmann_json::nlohman
 
 if(DISKGRAV_TESTS)
   diskgrav_add_gtest(io_tests
-    SOURCES tests/test_io.cpp
+    SOURCES tests/test_io.cpp tests/test_atomic_output.cpp
     LIBS diskgrav_io diskgrav_solvers)
 endif()

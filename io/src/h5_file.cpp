@@ -5,12 +5,16 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
 
+#include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 
 namespace diskgrav {
@@ -19,15 +23,39 @@ static_assert(sizeof(long long) >= sizeof(hid_t), "H5File stores an hid_t in a l
 
 namespace {
 
-// HDF5 prints its whole error stack to stderr by default; we report every failure ourselves in one
-// line, so the automatic printing is switched off once, before the first call that could fail.
-void silence_hdf5_errors() {
-  static const bool silenced = [] {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    return true;
-  }();
-  (void)silenced;
+// The system's reason behind the HDF5 failure just reported: HDF5's file drivers record errno in
+// their message ("..., errno = 28, error message = 'No space left on device', ..."), deepest first;
+// 0 when none is there. Read at once: the next HDF5 call clears the stack.
+int hdf5_errno() {
+  int found = 0;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD,
+           [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+             const char* at = e->desc ? std::strstr(e->desc, "errno = ") : nullptr;
+             if (at && *static_cast<int*>(data) == 0) *static_cast<int*>(data) = std::atoi(at + 8);
+             return 0;
+           },
+           &found);
+  return found;
 }
+
+// " (No space left on device)" for the failure just reported, or "" when HDF5 names no reason.
+std::string hdf5_reason() {
+  const int err = hdf5_errno();
+  return err ? std::string(" (") + std::strerror(err) + ")" : std::string();
+}
+
+// A failed create is the caller's (a missing or unwritable folder: InputError) or the machine's (a
+// full disk, an I/O error: EnvironmentError).
+[[noreturn]] void throw_create_failure(const std::string& message) {
+  const int err = hdf5_errno();
+  const std::string text = message + (err ? std::string(" (") + std::strerror(err) + ")" : std::string());
+  if (err == 0 || err == ENOENT || err == ENOTDIR || err == EACCES || err == EISDIR || err == ENAMETOOLONG)
+    throw InputError(text);
+  throw EnvironmentError(text);
+}
+
+// Runs at load time as well, so that no HDF5 call precedes it.
+[[maybe_unused]] const bool hdf5_prepared = (prepare_hdf5(), true);
 
 // Owns one HDF5 identifier (dataset, dataspace, datatype, attribute, property list) and closes it
 // with the matching H5?close, so every early return or throw below releases what it opened.
@@ -42,6 +70,9 @@ class Handle {
   }
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  // Closes now and reports the close's result (a written dataset's close can fail on a full disk);
+  // the handle is released whatever the result, so nothing calls HDF5 on it again.
+  herr_t close() { return closer_(std::exchange(id_, -1)); }
 
  private:
   hid_t id_;
@@ -178,6 +209,10 @@ void write_dataset(hid_t file, const std::string& file_name, const std::string& 
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0)
     throw std::invalid_argument(what + " already exists");
 
+  // The data's size is known: refuse now what the disk cannot hold, rather than fail mid-write.
+  const std::filesystem::path file_path(file_name);
+  require_free_space(file_path.has_parent_path() ? file_path.parent_path() : ".", count * sizeof(T), what);
+
   const std::vector<hsize_t> dims(shape.begin(), shape.end());
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle link_props(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
@@ -185,10 +220,11 @@ void write_dataset(hid_t file, const std::string& file_name, const std::string& 
   Handle dataset(H5Dcreate2(file, name.c_str(), H5Types<T>::file(), space.get(), link_props.get(),
                             H5P_DEFAULT, H5P_DEFAULT),
                  H5Dclose);
-  if (!dataset.valid()) throw std::runtime_error(what + " cannot be created");
+  if (!dataset.valid()) throw EnvironmentError(what + " cannot be created" + hdf5_reason());
   if (count > 0 && H5Dwrite(dataset.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
                             data.data()) < 0)
-    throw std::runtime_error(what + " cannot be written");
+    throw EnvironmentError(what + " cannot be written" + hdf5_reason());
+  if (dataset.close() < 0) throw EnvironmentError(what + " cannot be closed" + hdf5_reason());
 }
 
 // A root attribute opened for reading: the one place that checks it exists and holds one value, and
@@ -234,18 +270,32 @@ void write_attribute(hid_t file, const std::string& file_name, const std::string
   Handle attribute(H5Acreate_by_name(file, "/", name.c_str(), file_type, space.get(), H5P_DEFAULT,
                                      H5P_DEFAULT, H5P_DEFAULT),
                    H5Aclose);
-  if (!attribute.valid() || H5Awrite(attribute.get(), mem_type, value) < 0)
-    throw std::runtime_error(file_name + ": " + attribute_label(name) + " cannot be written");
+  if (!attribute.valid() || H5Awrite(attribute.get(), mem_type, value) < 0 || attribute.close() < 0)
+    throw EnvironmentError(file_name + ": " + attribute_label(name) + " cannot be written" + hdf5_reason());
 }
 
 }  // namespace
 
 // --- opening and closing ---------------------------------------------------------------------------
 
+void prepare_hdf5() {
+  static const bool prepared = [] {
+    // No exit handler: after a close that failed (a full disk), HDF5's own handler closes the broken
+    // file again at exit and crashes (H5F__close_cb from H5_term_library). Every file we write is
+    // closed by its owner; the OS releases the rest. Must precede the library's first use.
+    H5dont_atexit();
+    // HDF5 prints its whole error stack to stderr by default; we report every failure ourselves in
+    // one line.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)prepared;
+}
+
 H5File::H5File(long long id, std::filesystem::path path) : id_(id), path_(std::move(path)) {}
 
 H5File H5File::open_read(const std::filesystem::path& path) {
-  silence_hdf5_errors();
+  prepare_hdf5();
   // HDF5 says only "unable to open file"; tell the user which of the usual reasons it is.
   const std::string failed = path.string() + ": cannot open as HDF5";
   std::error_code ec;
@@ -262,10 +312,24 @@ H5File H5File::open_read(const std::filesystem::path& path) {
 }
 
 H5File H5File::create(const std::filesystem::path& path) {
-  silence_hdf5_errors();
+  prepare_hdf5();
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw InputError(path.string() + ": cannot create HDF5 file");
+  if (id < 0) throw_create_failure(final_name_of(path).string() + ": cannot create HDF5 file");
   return H5File(id, path);
+}
+
+H5File H5File::open_image(std::span<const unsigned char> image, const std::string& name) {
+  prepare_hdf5();
+  const std::string failed = name + ": cannot open as HDF5";
+  if (image.empty()) throw InputError(failed + " (empty image)");
+  // The core driver serves the file from memory; HDF5 copies the image, so IMAGE may go afterwards.
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (H5Pset_fapl_core(access.get(), 1 << 16, 0) < 0 ||
+      H5Pset_file_image(access.get(), const_cast<unsigned char*>(image.data()), image.size()) < 0)
+    throw std::runtime_error(failed + " (file image refused)");
+  const hid_t id = H5Fopen(name.c_str(), H5F_ACC_RDONLY, access.get());
+  if (id < 0) throw InputError(failed + " (not an HDF5 file, or damaged)");
+  return H5File(id, name);
 }
 
 H5File::H5File(H5File&& other) noexcept
@@ -281,15 +345,16 @@ H5File& H5File::operator=(H5File&& other) noexcept {
 }
 
 // Quiet: a destructor cannot report; callers who need to know that the data reached the file call
-// close().
+// close(). One try only: the id is HDF5's no more, whatever the result.
 H5File::~H5File() {
   if (id_ >= 0) H5Fclose(id_);
 }
 
 void H5File::close() {
   require_open();
+  // The id is given up before the call: after a failed close nothing may call HDF5 on the file again.
   if (H5Fclose(std::exchange(id_, -1)) < 0)
-    throw std::runtime_error(path_.string() + ": cannot close HDF5 file (data may not be written)");
+    throw EnvironmentError(final_name_of(path_).string() + ": cannot close HDF5 file, data not written" + hdf5_reason());
 }
 
 void H5File::require_open() const {
@@ -340,13 +405,13 @@ Array2D H5File::read_rows(const std::string& name, std::size_t row0, std::size_t
 void H5File::write(const std::string& name, std::span<const double> data,
                    std::vector<std::size_t> shape) {
   require_open();
-  write_dataset(id_, path_.string(), name, data, shape);
+  write_dataset(id_, final_name_of(path_).string(), name, data, shape);
 }
 
 void H5File::write(const std::string& name, std::span<const std::int64_t> data,
                    std::vector<std::size_t> shape) {
   require_open();
-  write_dataset(id_, path_.string(), name, data, shape);
+  write_dataset(id_, final_name_of(path_).string(), name, data, shape);
 }
 
 // --- root attributes -------------------------------------------------------------------------------
@@ -401,13 +466,13 @@ std::string H5File::read_string(const std::string& name) const {
 
 void H5File::attribute(const std::string& name, double value) {
   require_open();
-  write_attribute(id_, path_.string(), name, H5Types<double>::file(), H5Types<double>::memory(),
+  write_attribute(id_, final_name_of(path_).string(), name, H5Types<double>::file(), H5Types<double>::memory(),
                   &value);
 }
 
 void H5File::attribute(const std::string& name, std::int64_t value) {
   require_open();
-  write_attribute(id_, path_.string(), name, H5Types<std::int64_t>::file(),
+  write_attribute(id_, final_name_of(path_).string(), name, H5Types<std::int64_t>::file(),
                   H5Types<std::int64_t>::memory(), &value);
 }
 
@@ -415,7 +480,7 @@ void H5File::attribute(const std::string& name, const std::string& value) {
   require_open();
   const Handle type = variable_string_type();
   const char* text = value.c_str();  // a variable-length string is passed as its char* pointer
-  write_attribute(id_, path_.string(), name, type.get(), type.get(), &text);
+  write_attribute(id_, final_name_of(path_).string(), name, type.get(), type.get(), &text);
 }
 
 }  // namespace diskgrav

@@ -50,6 +50,7 @@ std::string utc_now() {
 // The version of the HDF5 library actually loaded, which may differ from the headers built against.
 std::string hdf5_version() {
   unsigned major = 0, minor = 0, release = 0;
+  prepare_hdf5();  // first HDF5 call of a run that writes no HDF5 file
   H5get_libversion(&major, &minor, &release);
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(release);
 }

@@ -1,5 +1,5 @@
-// Tests of the file layer: HDF5 round trips and read errors, atomic output, provenance. Each test works
-// in its own fresh temporary folder, removed afterwards.
+// Tests of the file layer: HDF5 round trips and read errors, provenance (atomic output:
+// test_atomic_output.cpp). Each test works in its own fresh temporary folder, removed afterwards.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,67 +17,15 @@
 #include <string>
 #include <vector>
 
-#include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/h5_file.hpp"
 #include "diskgrav/provenance.hpp"
+#include "io_test_support.hpp"
 
-namespace fs = std::filesystem;
-using diskgrav::AtomicOutput;
 using diskgrav::H5File;
 using diskgrav::InputError;
 
 namespace {
-
-class IoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("diskgrav_test_io." + std::to_string(::getpid()) + "." +
-                                        test->test_suite_name() + "." + test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  fs::path at(const std::string& name) const { return dir_ / name; }
-
-  // Every name in the test folder, hidden temporary files included.
-  std::set<std::string> entries() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.insert(entry.path().filename());
-    return names;
-  }
-
-  fs::path dir_;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-// Runs f, which must throw E whose one-line message contains fragment.
-template <typename E, typename F>
-void expect_error(F&& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one saying: " << fragment;
-  } catch (const E& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(fragment), std::string::npos) << "message: " << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-  }
-}
 
 // ---- HDF5 round trips -----------------------------------------------------------------------------
 
@@ -341,94 +289,6 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["seconds"] == 0.125 and f.attrs["seconds"].dtype == np.float64
     assert f.attrs["iterations"] == 7 and f.attrs["iterations"].dtype == np.int64
 )", at("out.h5")), 0);
-}
-
-// ---- atomic output --------------------------------------------------------------------------------
-
-using Atomic = IoTest;
-
-TEST_F(Atomic, TempFileIsHiddenBesideTheFinalName) {
-  const AtomicOutput out(at("out.h5"));
-  EXPECT_EQ(out.final_path(), at("out.h5"));
-  EXPECT_EQ(out.temp_path(), at(".out.h5.tmp." + std::to_string(::getpid())));
-  const AtomicOutput relative("out.h5");  // in the working folder; nothing is written
-  EXPECT_EQ(relative.temp_path(), fs::path(".out.h5.tmp." + std::to_string(::getpid())));
-}
-
-TEST_F(Atomic, CommitPublishesTheFileAndRemovesTheTemp) {
-  AtomicOutput out(at("out.h5"));
-  {
-    H5File file = H5File::create(out.temp_path());
-    file.write("/phi", std::vector<double>{1, 2, 3}, {3});
-    file.close();
-  }
-  EXPECT_FALSE(fs::exists(at("out.h5")));
-  out.commit();
-  EXPECT_EQ(entries(), std::set<std::string>{"out.h5"});
-  EXPECT_EQ(H5File::open_read(at("out.h5")).read_1d("/phi"), (std::vector<double>{1, 2, 3}));
-  EXPECT_THROW(out.commit(), std::logic_error);
-}
-
-TEST_F(Atomic, NoCommitLeavesNothing) {
-  {
-    AtomicOutput out(at("out.h5"));
-    H5File file = H5File::create(out.temp_path());
-    file.write("/phi", std::vector<double>{1, 2, 3}, {3});
-  }
-  EXPECT_EQ(entries(), std::set<std::string>{});
-}
-
-TEST_F(Atomic, ExceptionMidWriteLeavesNothing) {
-  try {
-    AtomicOutput out(at("out.h5"));
-    H5File file = H5File::create(out.temp_path());
-    file.write("/phi", std::vector<double>{1, 2, 3}, {3});
-    throw std::runtime_error("interrupted");
-    file.close();  // never reached
-    out.commit();
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "interrupted");
-  }
-  EXPECT_EQ(entries(), std::set<std::string>{});
-}
-
-TEST_F(Atomic, ExistingFileIsReplacedOnlyOnCommit) {
-  write_text(at("table.md"), "old");
-  {
-    AtomicOutput out(at("table.md"));
-    write_text(out.temp_path(), "abandoned");
-  }
-  EXPECT_EQ(read_text(at("table.md")), "old");
-  AtomicOutput out(at("table.md"));
-  write_text(out.temp_path(), "new");
-  EXPECT_EQ(read_text(at("table.md")), "old");
-  out.commit();
-  EXPECT_EQ(read_text(at("table.md")), "new");
-  EXPECT_EQ(entries(), std::set<std::string>{"table.md"});
-}
-
-TEST_F(Atomic, MissingFolderIsInputError) {
-  const fs::path path = at("no_such_folder/out.h5");
-  expect_error<InputError>([&] { AtomicOutput out(path); },
-                           "cannot write " + path.string() + ": folder " +
-                               at("no_such_folder").string() + " does not exist");
-  write_text(at("file"), "");
-  expect_error<InputError>([&] { AtomicOutput out(at("file/out.h5")); }, "is not a folder");
-  expect_error<InputError>([&] { AtomicOutput out(dir_); }, "it is a folder");
-}
-
-TEST_F(Atomic, CommitWithoutWritingIsAnError) {
-  AtomicOutput out(at("out.h5"));
-  EXPECT_THROW(out.commit(), std::logic_error);
-  EXPECT_EQ(entries(), std::set<std::string>{});
-}
-
-TEST_F(Atomic, WriteTextAtomically) {
-  write_text(at("summary.json"), "{\"old\": true}");
-  diskgrav::write_text_atomically(at("summary.json"), "{\"seconds\": 1.5}\n");
-  EXPECT_EQ(read_text(at("summary.json")), "{\"seconds\": 1.5}\n");
-  EXPECT_EQ(entries(), std::set<std::string>{"summary.json"});
-  EXPECT_THROW(diskgrav::write_text_atomically(at("no/summary.json"), "x"), InputError);
 }
 
 // ---- provenance -----------------------------------------------------------------------------------

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <string_view>
 #include <fstream>
 #include <thread>
 #include <sys/mman.h>
@@ -98,8 +101,21 @@ Fftw::PlannerLock::PlannerLock(int threads) : lock_(planner_mutex()) {
 }
 
 int Fftw::resolve_threads(int threads) {
-  if (threads > 0) return threads;
-  return std::max(1, omp_get_max_threads());
+  if (threads <= 0) return std::max(1, omp_get_max_threads());
+  // More threads than cores cannot run faster, and tens of thousands exhaust the thread stacks (libgomp
+  // crashed at 96000): cap at the cores this process may use, saying so once.
+  const int cores = std::max(1, omp_get_num_procs());
+  if (threads <= cores) return threads;
+  static std::once_flag noted;
+  std::call_once(noted, [&] {
+    // Under mpirun only the first rank says it (every rank resolves the same count).
+    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (!rank) rank = std::getenv("PMI_RANK");
+    if (!rank || std::string_view(rank) == "0")
+      std::fprintf(stderr, "diskgrav: note: %d threads requested, %d cores available: using %d\n", threads, cores,
+                   cores);
+  });
+  return cores;
 }
 
 std::filesystem::path Fftw::wisdom_path() {

@@ -15,12 +15,19 @@ struct Array2D {
   std::vector<double> data;
 };
 
+// Sets HDF5 up before its first use (no exit handler, no printed error stacks); every entry point
+// calls it, and it runs at program load. Idempotent.
+void prepare_hdf5();
+
 class H5File {
  public:
   // Opens an existing file read-only. Throws InputError "PATH: cannot open as HDF5" if missing.
   static H5File open_read(const std::filesystem::path& path);
-  // Creates (truncates) a file for writing.
+  // Creates (truncates) a file for writing. A missing or unwritable folder is an InputError; a full
+  // disk or an I/O error an EnvironmentError with the system's reason.
   static H5File create(const std::filesystem::path& path);
+  // Opens an HDF5 file image held in memory, read-only (the fuzz target's way in); NAME labels errors.
+  static H5File open_image(std::span<const unsigned char> image, const std::string& name);
 
   H5File(H5File&&) noexcept;
   H5File& operator=(H5File&&) noexcept;
@@ -40,6 +47,8 @@ class H5File {
   // Only the rows [row0, row0 + rows) of a rank-2 dataset (what one rank of a slab decomposition
   // loads); InputError as read_2d, and for rows outside the dataset.
   Array2D read_rows(const std::string& name, std::size_t row0, std::size_t rows) const;
+  // Writes a new dataset; checks the free space for it first, and its write and close after (a full
+  // disk is an EnvironmentError with the system's reason).
   void write(const std::string& name, std::span<const double> data, std::vector<std::size_t> shape);
   void write(const std::string& name, std::span<const std::int64_t> data, std::vector<std::size_t> shape);
 
@@ -52,7 +61,8 @@ class H5File {
   void attribute(const std::string& name, std::int64_t value);
   void attribute(const std::string& name, int value) { attribute(name, std::int64_t{value}); }
   void attribute(const std::string& name, const std::string& value);
-  // Closes the file, flushing it; further use throws.
+  // Closes the file, flushing it; further use throws. A failed close (EnvironmentError) releases the
+  // file too: nothing calls HDF5 on it again.
   void close();
 
  private:

@@ -123,7 +123,8 @@ class Fftw {
     std::unique_lock<std::mutex> lock_;
   };
 
-  static int resolve_threads(int threads);  // 0 -> number of cores
+  // 0 -> OpenMP's default (the cores); above the cores -> the cores, with a one-line note on stderr.
+  static int resolve_threads(int threads);
   // $DISKGRAV_WISDOM, else $XDG_CACHE_HOME/diskgrav/fftw.wisdom, else ~/.cache/diskgrav/fftw.wisdom.
   // Single-precision wisdom (a separate FFTW library) goes beside it, with ".single" appended.
   static std::filesystem::path wisdom_path();
