@@ -31,6 +31,10 @@ if(DISKGRAV_TESTS)
     diskgrav_add_mpi_test(cli_potential_mpi RANKS 1 2 3 4
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_mpi.py $<TARGET_FILE:diskgrav> @MPIRUN@)
   endif()
+  # accuracy and stability write the files they checked before the run (app/tests/cli_outputs.py).
+  add_test(NAME cli_accuracy_and_stability_write_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_outputs.py $<TARGET_FILE:diskgrav>)
+  set_tests_properties(cli_accuracy_and_stability_write_outputs PROPERTIES TIMEOUT 60)
   # `diskgrav --version` prints each provenance field (app/tests/cli_version.py).
   add_test(NAME cli_version_fields
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_version.py $<TARGET_FILE:diskgrav>

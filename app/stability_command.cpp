@@ -156,7 +156,7 @@ void run_stability_command(const StabilityArgs& a) {
   AtomicOutput out(std::filesystem::path(a.out) / file);  // the folder is checked before the run
   nlohmann::json doc = run();
   doc["provenance"] = to_json(collect_provenance(Fftw::resolve_threads(a.threads)));
-  write_text_atomically(out.final_path(), doc.dump(1) + "\n");
+  write_text_atomically(out, doc.dump(1) + "\n");
   fmt::print(stderr, "  wrote {}\n", out.final_path().string());
 }
 

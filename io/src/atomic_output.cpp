@@ -189,17 +189,21 @@ void AtomicOutput::commit() {
                            std::strerror(err) + ")");
 }
 
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  AtomicOutput out(path);
+void write_text_atomically(AtomicOutput& out, const std::string& text) {
   out.require_space(text.size());
   std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
   errno = 0;
   file.write(text.data(), static_cast<std::streamsize>(text.size()));
   file.close();  // flushes: a full disk shows up here, not after the rename
   if (!file)
-    throw EnvironmentError("cannot write " + path.string() + ": write failed (" +
+    throw EnvironmentError("cannot write " + out.final_path().string() + ": write failed (" +
                            std::strerror(errno ? errno : EIO) + ")");
   out.commit();
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  AtomicOutput out(path);
+  write_text_atomically(out, text);
 }
 
 }  // namespace diskgrav

@@ -56,5 +56,8 @@ int remove_stale_temps(const std::filesystem::path& final_path, const std::files
 
 // Writes text to PATH atomically (its size checked against the free space first).
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+// The same into an output made earlier (a command that checks its outputs before a long run keeps
+// them: a second AtomicOutput of the same name in one process could not take the temporary's lock).
+void write_text_atomically(AtomicOutput& out, const std::string& text);
 
 }  // namespace diskgrav
