@@ -19,6 +19,14 @@ diskgrav_library(diskgrav_solvers solvers
   src/cylindrical_load_readback.cpp
   src/solver_factory.cpp
   src/memory.cpp
+  src/polar_grid.cpp
+  src/polar_kernel.cpp
+  src/polar_cic.cpp
+  src/polar_differences.cpp
+  src/polar_harmonic_operator.cpp
+  src/log_polar_convolution.cpp
+  src/polar_solver.cpp
+  src/polar_load_readback.cpp
 )
 target_link_libraries(diskgrav_solvers PUBLIC FFTW3::omp FFTW3::fftw3 OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
 
@@ -38,6 +46,11 @@ if(DISKGRAV_TESTS)
             tests/test_cylindrical_accuracy.cpp tests/test_cylindrical_iteration.cpp
             tests/test_multipole_boundary.cpp tests/test_cylindrical_cic.cpp tests/test_cylindrical_input.cpp
             tests/test_solver_factory.cpp
+    LIBS diskgrav_solvers diskgrav_validation)
+  # The polar convolution solver: its kernel against independent quadratures, the solver against a direct
+  # sum of the same kernel, exact potentials and bad input.
+  diskgrav_add_gtest(polar_tests
+    SOURCES tests/test_polar_kernel.cpp tests/test_polar_solver.cpp
     LIBS diskgrav_solvers diskgrav_validation)
   # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else.
   diskgrav_add_gtest(solvers_alloc_tests
