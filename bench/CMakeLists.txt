@@ -1,7 +1,7 @@
 # bench/: Google Benchmark executables (timings are measured here, never in unit tests).
 add_library(diskgrav_bench_support STATIC bench_support.cpp)
 target_link_libraries(diskgrav_bench_support PUBLIC diskgrav_solvers diskgrav_io diskgrav_validation benchmark::benchmark)
-foreach(name bench_cartesian bench_cylindrical)
+foreach(name bench_cartesian bench_cylindrical bench_polar)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE diskgrav_bench_support)
 endforeach()
