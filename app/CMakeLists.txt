@@ -21,6 +21,9 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.py $<TARGET_FILE:diskgrav>)
   add_test(NAME cli_potential_equals_direct_sum
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_direct_sum.py $<TARGET_FILE:diskgrav>)
+  # --method polar on a cylindrical density: exact on a uniform disk, bad input refused (docs/polar-solver.md).
+  add_test(NAME cli_polar
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_polar.py $<TARGET_FILE:diskgrav>)
   add_test(NAME sph_cli_bad_input
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph.py $<TARGET_FILE:diskgrav>
                    ${PROJECT_SOURCE_DIR}/scenes)

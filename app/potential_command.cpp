@@ -17,6 +17,7 @@
 #include "diskgrav/error.hpp"
 #include "diskgrav/h5_file.hpp"
 #include "diskgrav/memory.hpp"
+#include "diskgrav/polar_solver.hpp"
 #include "diskgrav/provenance.hpp"
 #include "diskgrav/solver_factory.hpp"
 #include "world.hpp"
@@ -95,12 +96,21 @@ struct Backend {
 // checked (SolverConfig::validate) before anything is built.
 SolverKind grid_kind(const H5File& in, const std::string& input) {
   const std::string name = in.read_string("grid");
-  try {
-    return parse_solver_kind(name);
-  } catch (const InputError&) {
+  if (name != "cartesian" && name != "cylindrical")  // "polar" is a method on cylindrical cells, not a grid
     throw InputError(fmt::format("{}: attribute 'grid' = '{}', expected 'cartesian' or 'cylindrical'",
                                  input, name));
-  }
+  return parse_solver_kind(name);
+}
+
+// --method polar on a cylindrical density: the polar convolution solver on the same in-plane cells
+// (docs/polar-solver.md), with the cell-integrated kernel.
+SolverConfig polar_config(const PotentialArgs& args, const CylindricalGrid& grid) {
+  if (args.softening != 0)
+    throw InputError(fmt::format("--softening {} is not available with --method polar (the razor-thin cell kernel)",
+                                 args.softening));
+  PolarOptions o;
+  o.threads = args.threads;
+  return SolverConfig::of_grid(PolarGrid::uniform(grid), o);
 }
 
 SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5File& in,
@@ -118,10 +128,11 @@ SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5F
     o.threads = args.threads;
     o.control.start = args.cold ? StartMode::cold : StartMode::warm;
 #ifdef DISKGRAV_HAVE_MPI
-    if (world().distributed()) o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
+    if (world().distributed() && args.names.method != "polar")
+      o.exchange = std::make_shared<MpiHarmonicExchange>(MPI_COMM_WORLD);
 #endif
-    c = SolverConfig::of_grid(CylindricalGrid{static_cast<int>(shape[1]), static_cast<int>(shape[0]),
-                                              positive_attribute(in, "hr")}, o);
+    const CylindricalGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), positive_attribute(in, "hr")};
+    c = args.names.method == "polar" ? polar_config(args, grid) : SolverConfig::of_grid(grid, o);
   }
   c.set_names(args.names);
   c.validate();
@@ -212,6 +223,30 @@ Backend cylindrical_backend(const PotentialArgs& args, const SolverConfig& confi
     f.attribute("tol", cyl->control().tol);
   };
   b.solver = std::move(solver);
+  return b;
+}
+
+// The polar solver on a cylindrical density's cells: the output describes the same cells as the
+// cylindrical solver's, with method "polar" and the kernel.
+Backend polar_backend(const PotentialArgs& args, const SolverConfig& config) {
+  const PolarGrid& grid = config.polar_grid;
+  if (world().distributed()) throw InputError("--method polar has no distributed version: run it on one rank");
+  require_memory(config.memory_bytes() + grid.cells() * sizeof(double),
+                 fmt::format("polar grid {} x {} (with the density read from {})", grid.nr, grid.nphi, args.input));
+  Backend b;
+  b.solver = make_solver(config);
+  b.setup_seconds = b.solver->setup_seconds();
+  b.write_grid = [grid, kernel = config.polar.kernel](H5File& f) {
+    std::vector<double> r(grid.nr), phi(grid.nphi);
+    for (int i = 0; i < grid.nr; ++i) r[i] = grid.rc(i);
+    for (int k = 0; k < grid.nphi; ++k) phi[k] = grid.phic(k);
+    f.write("/r", r, {r.size()});
+    f.write("/phi_angle", phi, {phi.size()});
+    f.attribute("grid", std::string("cylindrical"));
+    f.attribute("hr", grid.hr);
+    f.attribute("method", std::string("polar"));
+    f.attribute("kernel", kernel.describe());
+  };
   return b;
 }
 
@@ -324,8 +359,9 @@ void run_potential(const PotentialArgs& args) {
   std::unique_ptr<AtomicOutput> out;
   on_root([&] { out = std::make_unique<AtomicOutput>(args.output); });  // checks the output folder now
   const SolverConfig config = solver_config(args, kind, in, shape);
-  Backend backend =
-      config.kind == SolverKind::cartesian ? cartesian_backend(args, config) : cylindrical_backend(args, config);
+  Backend backend = config.kind == SolverKind::cartesian ? cartesian_backend(args, config)
+                    : config.kind == SolverKind::polar   ? polar_backend(args, config)
+                                                         : cylindrical_backend(args, config);
   GravitySolver& solver = *backend.solver;
   std::vector<double> sigma;
   on_every_rank([&] { sigma = backend.read_density ? backend.read_density(in) : in.read_2d("/sigma").data; });
@@ -381,7 +417,7 @@ void add_potential_command(CLI::App& app) {
   cmd->add_option("--max-iter", args->config.cylindrical.control.max_iter, "sweeps per harmonic before the solve fails")
       ->capture_default_str()->group(cyl);
   cmd->add_option("--budget", args->config.cylindrical.control.budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
-  cmd->add_option("--method", args->names.method, "sor or direct")->capture_default_str()->group(cyl);
+  cmd->add_option("--method", args->names.method, "sor, direct, or polar (the polar convolution solver on the same in-plane cells)")->capture_default_str()->group(cyl);
   cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl);
   cmd->callback([args] { run_potential(*args); });
 }

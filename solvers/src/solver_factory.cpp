@@ -13,11 +13,17 @@ namespace diskgrav {
 SolverKind parse_solver_kind(std::string_view name) {
   if (name == "cartesian") return SolverKind::cartesian;
   if (name == "cylindrical") return SolverKind::cylindrical;
-  throw InputError(fmt::format("unknown solver '{}' (known: cartesian, cylindrical)", name));
+  if (name == "polar") return SolverKind::polar;
+  throw InputError(fmt::format("unknown solver '{}' (known: cartesian, cylindrical, polar)", name));
 }
 
 std::string_view solver_kind_name(SolverKind kind) {
-  return kind == SolverKind::cartesian ? "cartesian" : "cylindrical";
+  switch (kind) {
+    case SolverKind::cartesian: return "cartesian";
+    case SolverKind::cylindrical: return "cylindrical";
+    case SolverKind::polar: return "polar";
+  }
+  return "?";
 }
 
 SolverConfig SolverConfig::square(double half_width, double cell, const CartesianOptions& options) {
@@ -48,8 +54,18 @@ SolverConfig SolverConfig::of_grid(const CylindricalGrid& grid, const Cylindrica
   return c;
 }
 
+SolverConfig SolverConfig::of_grid(const PolarGrid& grid, const PolarOptions& options) {
+  SolverConfig c;
+  c.kind = SolverKind::polar;
+  c.polar_grid = grid;
+  c.polar = options;
+  return c;
+}
+
 void SolverConfig::set_names(const SolverNames& names) {
-  if (kind == SolverKind::cartesian) {
+  if (kind == SolverKind::polar) {
+    polar.planner = parse_planner(names.planner);
+  } else if (kind == SolverKind::cartesian) {
     cartesian.kernel = parse_kernel(names.kernel, cartesian.kernel.softening);
     cartesian.accel = parse_accel(names.accel);
     cartesian.planner = parse_planner(names.planner);
@@ -61,6 +77,12 @@ void SolverConfig::set_names(const SolverNames& names) {
 }
 
 void SolverConfig::validate() const {
+  if (kind == SolverKind::polar) {
+    polar_grid.validate();
+    if (polar.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
+    polar.kernel.validate();
+    return;
+  }
   if (kind == SolverKind::cartesian) {
     cartesian_grid.validate();
     if (cartesian.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
@@ -75,14 +97,18 @@ void SolverConfig::validate() const {
 }
 
 double SolverConfig::kept_radius() const {
+  if (kind == SolverKind::polar) return diskgrav::kept_radius(polar_grid);
   return kind == SolverKind::cartesian ? diskgrav::kept_radius(cartesian_grid) : diskgrav::kept_radius(cylindrical_grid);
 }
 
 double SolverConfig::cell_size() const {
+  if (kind == SolverKind::polar)
+    return polar_grid.is_log() ? polar_grid.edge(polar_grid.nr) - polar_grid.edge(polar_grid.nr - 1) : polar_grid.hr;
   return kind == SolverKind::cartesian ? diskgrav::cell_size(cartesian_grid, {}) : cylindrical_grid.hr;
 }
 
 std::size_t SolverConfig::memory_bytes() const {
+  if (kind == SolverKind::polar) return PolarSolver::memory_bytes(polar_grid, polar);
   return kind == SolverKind::cartesian ? cartesian_memory_bytes(cartesian_grid, cartesian)
                                        : CylindricalSolver::memory_bytes(cylindrical_grid, cylindrical);
 }
@@ -90,6 +116,7 @@ std::size_t SolverConfig::memory_bytes() const {
 std::unique_ptr<GravitySolver> make_solver(const SolverConfig& config) {
   config.validate();
   if (config.kind == SolverKind::cartesian) return make_cartesian_solver(config.cartesian_grid, config.cartesian);
+  if (config.kind == SolverKind::polar) return std::make_unique<PolarSolver>(config.polar_grid, config.polar);
   return std::make_unique<CylindricalSolver>(config.cylindrical_grid, config.cylindrical);
 }
 

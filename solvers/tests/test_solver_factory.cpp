@@ -2,6 +2,7 @@
 // building a solver give the same domain.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "diskgrav/error.hpp"
@@ -85,4 +86,33 @@ TEST(SolverFactory, RefusesBadFieldsByName) {
   const SolverConfig sq = SolverConfig::square(1.0, 0.125, quick_cartesian());
   EXPECT_NE(input_error([&] { make_concrete_solver<CylindricalSolver>(sq); }).find("cartesian"), std::string::npos);
   EXPECT_NE(input_error([&] { make_concrete_solver<CartesianSolverSingle>(sq); }).find("double"), std::string::npos);
+}
+
+TEST(SolverFactory, PolarKindOnBothGrids) {
+  PolarOptions o;
+  o.planner = Planner::estimate;
+  o.threads = 1;
+  EXPECT_EQ(parse_solver_kind("polar"), SolverKind::polar);
+  EXPECT_EQ(solver_kind_name(SolverKind::polar), "polar");
+  // The cylinder's in-plane cells: the same kept radius and cell size as the cylindrical solver's.
+  const SolverConfig cells = SolverConfig::cylinder(1.0, 0.0625, 16, quick_cylindrical());
+  const SolverConfig uniform = SolverConfig::of_grid(PolarGrid::uniform(cells.cylindrical_grid), o);
+  const auto u = make_solver(uniform);
+  EXPECT_EQ(u->name(), "polar");
+  EXPECT_EQ(u->kept_radius(), cells.kept_radius());
+  EXPECT_EQ(uniform.kept_radius(), cells.kept_radius());
+  EXPECT_DOUBLE_EQ(u->cell_size({0.6, 0.8}), make_solver(cells)->cell_size({0.6, 0.8}));
+  EXPECT_EQ(uniform.cell_size(), 0.0625);
+  EXPECT_EQ(u->cell_count(), 16u * 16u);
+  const PolarSolver concrete = make_concrete_solver<PolarSolver>(
+      SolverConfig::of_grid(PolarGrid::logarithmic(16, 8, 0.1, 1.0), o));
+  EXPECT_EQ(concrete.grid().nr, 16);
+  EXPECT_NEAR(concrete.kept_radius(), 0.1 * std::pow(10.0, 15.0 / 16), 1e-12);  // the last ring's inner edge
+  EXPECT_NE(input_error([&] { make_concrete_solver<CylindricalSolver>(uniform); }).find("polar"), std::string::npos);
+  SolverConfig bad = uniform;
+  bad.polar.kernel = {PolarKernel::plummer_rr, 0};
+  EXPECT_NE(input_error([&] { bad.validate(); }).find("softening"), std::string::npos);
+  bad = uniform;
+  bad.polar_grid.nphi = 15;
+  EXPECT_NE(input_error([&] { bad.validate(); }).find("nphi"), std::string::npos);
 }

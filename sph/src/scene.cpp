@@ -262,8 +262,8 @@ GravitySection read_gravity(const Reader& r) {
   const std::int64_t budget = r.integer("gravity.budget"), max_iter = r.integer("gravity.max_iter");
   const double cell = r.num("gravity.cell"), half_width = r.num("gravity.half_width"), hr = r.num("gravity.hr");
   const double radius = r.num("gravity.radius"), tolerance = r.num("gravity.tolerance");
-  require(solver == "cartesian" || solver == "cylindrical" || solver == "none",
-          fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, none)", solver));
+  require(solver == "cartesian" || solver == "cylindrical" || solver == "polar" || solver == "none",
+          fmt::format("scene: gravity.solver = '{}' (known: cartesian, cylindrical, polar, none)", solver));
   require(threads >= 0, "scene: gravity.threads must not be negative");
   check_positive("gravity.cell", cell);
   check_positive("gravity.half_width", half_width);
@@ -282,10 +282,17 @@ GravitySection read_gravity(const Reader& r) {
     names.planner = r.str("gravity.planner");
     names.kernel = r.str("gravity.kernel");
     names.accel = r.str("gravity.accel");
-    if (parse_solver_kind(solver) == SolverKind::cartesian) {
+    const SolverKind kind = parse_solver_kind(solver);
+    if (kind == SolverKind::cartesian) {
       CartesianOptions o;
       o.threads = static_cast<int>(threads);
       g.solver = SolverConfig::square(half_width, cell, o);
+    } else if (kind == SolverKind::polar) {
+      // The polar convolution solver on the cylinder's in-plane cells (docs/polar-solver.md).
+      PolarOptions o;
+      o.threads = static_cast<int>(threads);
+      const CylindricalGrid cells = SolverConfig::cylinder(radius, hr, static_cast<int>(nphi)).cylindrical_grid;
+      g.solver = SolverConfig::of_grid(PolarGrid::uniform(cells), o);
     } else {
       CylindricalOptions o;
       o.threads = static_cast<int>(threads);

@@ -152,3 +152,19 @@ TEST(Scene, FactoryRoundingKeepsEveryCommittedGrid) {
     EXPECT_EQ(make_solver(g)->kept_radius(), old_kept) << c.scene;
   }
 }
+
+// gravity.solver = "polar": the polar convolution solver on the cylinder's in-plane cells.
+TEST(Scene, PolarSolverOnTheCylindersCells) {
+  const Scene cyl = load_scene(std::string(DISKGRAV_SCENES) + "/hot-disk.toml",
+                               {"gravity.solver=cylindrical", "gravity.threads=1"});
+  const Scene polar = load_scene(std::string(DISKGRAV_SCENES) + "/hot-disk.toml",
+                                 {"gravity.solver=polar", "gravity.threads=1"});
+  ASSERT_TRUE(polar.gravity.solver);
+  const SolverConfig& g = *polar.gravity.solver;
+  EXPECT_EQ(g.kind, SolverKind::polar);
+  EXPECT_EQ(polar.gravity.solver_name(), "polar");
+  EXPECT_EQ(g.polar_grid.nr, cyl.gravity.solver->cylindrical_grid.nr);
+  EXPECT_EQ(g.polar_grid.nphi, cyl.gravity.solver->cylindrical_grid.nphi);
+  EXPECT_EQ(g.polar_grid.hr, cyl.gravity.solver->cylindrical_grid.hr);
+  EXPECT_EQ(g.kept_radius(), cyl.gravity.solver->kept_radius());
+}

@@ -2,6 +2,7 @@
 // rings (edges i hr, cell centres (i + 1/2) hr), or logarithmic rings (edges r0 q^i) whose cells are
 // self-similar. Either way nphi uniform angular cells, laid out a[k*nr + i] like the cylindrical grid.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -52,5 +53,16 @@ struct PolarGrid {
   // q <= 1.
   void validate() const;
 };
+
+// The region the grid serves (docs/design.md "Grids"), as gravity_solver.hpp's for the other grids:
+// uniform, the cylinder's R - 2 hr; log, the last ring's inner edge r0 q^(nr-1) (inside its target
+// point, beyond which the deposit's stencil would leave the grid).
+inline double kept_radius(const PolarGrid& g) { return g.is_log() ? g.edge(g.nr - 1) : g.radius() - 2 * g.hr; }
+// The largest side of the cell at (x, y): uniform max(hr, r hphi); log max(r ln q, r hphi), r >= r0.
+inline double cell_size(const PolarGrid& g, Vec2 at) {
+  const double r = std::hypot(at.x, at.y);
+  if (!g.is_log()) return std::max(g.hr, r * g.hphi());
+  return std::max(r, g.r0) * std::max(std::log(g.q), g.hphi());
+}
 
 }  // namespace diskgrav

@@ -65,6 +65,8 @@ class PolarSolver final : public GravitySolver {
   std::size_t cell_count() const override { return grid_.cells(); }
   Vec2 cell_centre(std::size_t cell) const override;  // the target point
   double cell_area(std::size_t cell) const override;
+  double kept_radius() const override { return diskgrav::kept_radius(grid_); }
+  double cell_size(Vec2 at) const override { return diskgrav::cell_size(grid_, at); }
 
   void load_profile(const DensityField& field) override;
   void load_grid(std::span<const double> sigma) override;

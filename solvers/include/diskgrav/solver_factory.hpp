@@ -13,11 +13,12 @@
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/gravity_solver.hpp"
+#include "diskgrav/polar_solver.hpp"
 
 namespace diskgrav {
 
-enum class SolverKind { cartesian, cylindrical };
-SolverKind parse_solver_kind(std::string_view name);  // "cartesian", "cylindrical"; InputError otherwise
+enum class SolverKind { cartesian, cylindrical, polar };
+SolverKind parse_solver_kind(std::string_view name);  // "cartesian", "cylindrical", "polar"; InputError otherwise
 std::string_view solver_kind_name(SolverKind kind);
 
 // The options a user names (CLI flags, scene keys), as given.
@@ -32,6 +33,8 @@ struct SolverConfig {
   CartesianOptions cartesian;
   CylindricalGrid cylindrical_grid;
   CylindricalOptions cylindrical;
+  PolarGrid polar_grid;
+  PolarOptions polar;
 
   // The square [-half_width, half_width]^2 in cells of side `cell`, which must divide 2 half_width
   // into an even number of cells (the origin on a cell corner); InputError otherwise.
@@ -42,16 +45,20 @@ struct SolverConfig {
   // grid's radius is nr hr) and nphi cells around.
   static SolverConfig cylinder(double radius, double hr, int nphi, const CylindricalOptions& options = {});
   static SolverConfig of_grid(const CylindricalGrid& grid, const CylindricalOptions& options = {});
+  // The polar convolution solver (docs/polar-solver.md) on a uniform grid (a cylindrical grid's
+  // in-plane cells: PolarGrid::uniform) or a log-polar one.
+  static SolverConfig of_grid(const PolarGrid& grid, const PolarOptions& options = {});
 
   // Parses the names that `kind` uses into its options (Cartesian: kernel, with the softening already
   // in cartesian.kernel.softening, accel, precision, planner; cylindrical: planner, method); the
-  // other backend's names are not looked at. InputError naming the known values.
+  // other backend's names are not looked at; polar: planner). InputError naming the known values.
   void set_names(const SolverNames& names);
 
   // Throws InputError with one message per bad field: the grid, threads, and for the cylinder the
   // vertical domain, the solve control and omega. The solvers' constructors check the rest (memory).
   void validate() const;
-  // The solver's kept_radius() and its nominal cell size (Cartesian max(hx, hy), cylindrical hr),
+  // The solver's kept_radius() and its nominal cell size (Cartesian max(hx, hy), cylindrical and
+  // uniform polar hr, log polar the outer ring's width),
   // without building it.
   double kept_radius() const;
   double cell_size() const;
@@ -62,8 +69,8 @@ struct SolverConfig {
 // The configured solver behind the common interface (Cartesian of options.precision). Validates first.
 std::unique_ptr<GravitySolver> make_solver(const SolverConfig& config);
 
-// The configured solver as its concrete type T (BasicCartesianSolver<double | float> or
-// CylindricalSolver), for benchmark loops with no virtual call. Throws InputError when T is not the
+// The configured solver as its concrete type T (BasicCartesianSolver<double | float>, CylindricalSolver
+// or PolarSolver), for benchmark loops with no virtual call. Throws InputError when T is not the
 // config's kind and precision.
 template <class T>
 T make_concrete_solver(const SolverConfig& config);
@@ -78,6 +85,9 @@ T make_concrete_solver(const SolverConfig& config) {
   if constexpr (std::is_same_v<T, CylindricalSolver>) {
     detail::require_kind(config, SolverKind::cylindrical, Precision::double_precision, "CylindricalSolver");
     return T(config.cylindrical_grid, config.cylindrical);
+  } else if constexpr (std::is_same_v<T, PolarSolver>) {
+    detail::require_kind(config, SolverKind::polar, Precision::double_precision, "PolarSolver");
+    return T(config.polar_grid, config.polar);
   } else {
     detail::require_kind(config, SolverKind::cartesian, T::precision, "BasicCartesianSolver");
     return T(config.cartesian_grid, config.cartesian);
