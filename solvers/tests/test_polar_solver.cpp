@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
 #include <vector>
 
 #include "diskgrav/analytic_disk.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/polar_solver.hpp"
+#include "lone_particle.hpp"
 
 namespace diskgrav {
 namespace {
@@ -202,6 +205,34 @@ TEST(PolarSolver, BadInputRefused) {
   EXPECT_THROW(solver.load_grid(sigma), InputError);
   EXPECT_THROW(parse_inner_mass("keep"), InputError);
   EXPECT_THROW(parse_radial_spacing("cosh"), InputError);
+}
+
+// The lone particle's self-force (not zero on polar grids, as on the cylinder: docs/cylindrical-solver.md),
+// in units of 1 / A, the pull of the unit mass at one cell size sqrt(A), A the area of the cells
+// around the particle. Measured: uniform grid at most 0.066 (far out 0.020 of 1 / hr^2, like the
+// cylinder's); log grid at most 0.98, its linear-in-ln r weights being no match for the cells' areas.
+TEST(PolarSolver, LoneParticleSelfForceBounded) {
+  const auto o = test_options();
+  const PolarGrid grids[] = {PolarGrid::uniform({32, 64, 1.0 / 32}), PolarGrid::logarithmic(32, 64, 0.01, 1.0)};
+  for (const PolarGrid& g : grids) {
+    PolarSolver solver(g, o);
+    double worst = 0, far_out = 0;
+    for (const double u : {0.3, 0.5, 0.7, 1.3, 2.6, 4.35, 10.2, 12.5, 20.5, 29.7})
+      for (const double f : {0.1, 0.5, 0.8}) {
+        const double r = g.is_log() ? g.rc(0) * std::pow(g.q, u) : u * g.hr, angle = (7 + f) * g.hphi();
+        const auto p = testing::lone_particle(solver, r * std::cos(angle), r * std::sin(angle));
+        EXPECT_NEAR(p.mass, 1.0, 1e-14);
+        EXPECT_LT(p.phi, 0);
+        const double area = g.cell_area(std::min(static_cast<int>(u), g.nr - 1));
+        const double scale = g.is_log() ? area : std::max(r, g.rc(0)) * g.hr * g.hphi();
+        worst = std::max(worst, p.force * scale);
+        if (!g.is_log() && u >= 10) far_out = std::max(far_out, p.force * g.hr * g.hr);
+      }
+    std::printf("%s grid: self-force x A at most %.3f; far out x hr^2 %.4f\n",
+                std::string(radial_spacing_name(g.spacing)).c_str(), worst, far_out);
+    EXPECT_LE(worst, g.is_log() ? 1.0 : 0.1);
+    EXPECT_LE(far_out, 0.05);
+  }
 }
 
 }  // namespace
