@@ -40,3 +40,12 @@ function(diskgrav_add_mpi_gtest name)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} diskgrav_mpi GTest::gtest)
   diskgrav_add_mpi_test(${name} RANKS ${arg_RANKS} COMMAND $<TARGET_FILE:${name}>)
 endfunction()
+
+# DISKGRAV_SANITIZE (scripts/test --sanitize, docs/reliability.md): every target built with AddressSanitizer
+# and UBSan. solvers_alloc_tests is left out there by design: it replaces malloc to prove the solve
+# allocates nothing, which the sanitizer's own allocator contradicts.
+option(DISKGRAV_SANITIZE "Build with -fsanitize=address,undefined (scripts/test --sanitize)" OFF)
+if(DISKGRAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -52,10 +52,13 @@ if(DISKGRAV_TESTS)
   diskgrav_add_gtest(polar_tests
     SOURCES tests/test_polar_kernel.cpp tests/test_polar_solver.cpp
     LIBS diskgrav_solvers diskgrav_validation)
-  # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else.
-  diskgrav_add_gtest(solvers_alloc_tests
-    SOURCES tests/test_no_allocation.cpp
-    LIBS diskgrav_solvers diskgrav_validation)
+  # Counts heap allocations by interposing malloc: its own executable so the hook touches nothing else
+  # (not in a sanitizer build, whose allocator it would contradict).
+  if(NOT DISKGRAV_SANITIZE)
+    diskgrav_add_gtest(solvers_alloc_tests
+      SOURCES tests/test_no_allocation.cpp
+      LIBS diskgrav_solvers diskgrav_validation)
+  endif()
 endif()
 
 if(DISKGRAV_TESTS AND DISKGRAV_MPI)

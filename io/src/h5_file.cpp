@@ -16,6 +16,7 @@
 
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
+#include "diskgrav/memory.hpp"
 
 namespace diskgrav {
 
@@ -81,6 +82,18 @@ class Handle {
 
 std::size_t product(const std::vector<std::size_t>& shape) {
   return std::accumulate(shape.begin(), shape.end(), std::size_t{1}, std::multiplies<>());
+}
+
+// The float64 values a read of SHAPE needs, refused (InputError) before allocating when their count
+// overflows or their bytes exceed the memory available: a crafted file can declare any shape, and a
+// chunked dataset that was never written stays tiny on disk whatever its shape.
+std::size_t checked_values(const std::vector<std::size_t>& shape, const std::string& what) {
+  std::size_t values = 1;
+  for (std::size_t d : shape)
+    if (__builtin_mul_overflow(values, d, &values) || values > (std::size_t{1} << 60))
+      throw InputError(what + " declares more values than any machine holds");
+  require_memory(values * sizeof(double), what);
+  return values;
 }
 
 // "FILE: dataset '/NAME'" / "FILE: attribute 'NAME'": the subject of every message below.
@@ -176,7 +189,7 @@ std::vector<double> read_float64(hid_t file, const std::string& file_name, const
                      std::to_string(rank));
   *shape = d.shape;
   if (!rows) {
-    std::vector<double> data(product(d.shape));
+    std::vector<double> data(checked_values(d.shape, d.what));
     if (!data.empty() && H5Dread(d.dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                  data.data()) < 0)
       throw InputError(d.what + " cannot be read as float64");
@@ -185,7 +198,7 @@ std::vector<double> read_float64(hid_t file, const std::string& file_name, const
   if (rank != 2 || rows->first + rows->second > d.shape[0])
     throw InputError(d.what + ": rows " + std::to_string(rows->first) + " .. " +
                      std::to_string(rows->first + rows->second) + " lie outside its " + std::to_string(d.shape[0]));
-  std::vector<double> data(rows->second * d.shape[1]);
+  std::vector<double> data(checked_values({rows->second, d.shape[1]}, d.what));
   if (data.empty()) return data;
   const hsize_t start[2] = {rows->first, 0}, count[2] = {rows->second, d.shape[1]};
   Handle file_space(H5Dget_space(d.dataset.get()), H5Sclose);

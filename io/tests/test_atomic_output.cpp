@@ -225,6 +225,13 @@ TEST_F(Atomic, StaleTempIsRemovedLockedOneKept) {
   EXPECT_EQ(entries(), std::set<std::string>{".other.h5.tmp.999999999"});
 }
 
+TEST_F(Atomic, MessagesNameTheFinalFile) {
+  EXPECT_EQ(diskgrav::final_name_of("run/.snapshot_0001.h5.tmp.4242"), fs::path("run/snapshot_0001.h5"));
+  EXPECT_EQ(diskgrav::final_name_of(".out.h5.tmp.7"), fs::path("out.h5"));
+  for (const char* kept : {"out.h5", ".out.h5", ".out.h5.tmp.", ".out.h5.tmp.12x", ".tmp.5", "a/.x.tmp.y"})
+    EXPECT_EQ(diskgrav::final_name_of(kept), fs::path(kept)) << kept;
+}
+
 TEST_F(Atomic, NoRoomIsAnEnvironmentErrorWithTheReason) {
   AtomicOutput out(at("out.h5"));
   expect_error<diskgrav::EnvironmentError>([&] { out.require_space(std::uintmax_t{1} << 62); },

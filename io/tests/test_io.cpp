@@ -12,6 +12,7 @@
 #include <numbers>
 #include <regex>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -289,6 +290,39 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["seconds"] == 0.125 and f.attrs["seconds"].dtype == np.float64
     assert f.attrs["iterations"] == 7 and f.attrs["iterations"].dtype == np.int64
 )", at("out.h5")), 0);
+}
+
+TEST_F(H5Interop, DeclaredShapeTooLargeIsRefusedBeforeReading) {
+  if (!h5py_available()) GTEST_SKIP() << "/usr/bin/python3 with h5py and numpy not found";
+  // Chunked and never written: a few KiB on disk, whatever the shape (a crafted or damaged file).
+  ASSERT_EQ(run_python(at("write.py"), R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "w") as f:
+    f.create_dataset("wraps", shape=(2**33, 2**33), dtype="f8", chunks=(1, 1))
+    f.create_dataset("huge", shape=(2**50,), dtype="f8", chunks=(1,))
+)", at("in.h5")), 0);
+  const H5File file = H5File::open_read(at("in.h5"));
+  expect_error<InputError>([&] { file.read_2d("wraps"); }, "declares more values than any machine holds");
+  expect_error<InputError>([&] { file.read_rows("wraps", 0, 2); }, "needs");
+  expect_error<InputError>([&] { file.read_1d("huge"); }, "needs");
+}
+
+TEST_F(H5RoundTrip, FileImageReadsAsTheFile) {
+  {
+    H5File file = H5File::create(at("a.h5"));
+    file.write("/sigma", std::vector<double>{1, 2, 3, 4, 5, 6}, {2, 3});
+    file.attribute("grid", std::string("cartesian"));
+    file.close();
+  }
+  const std::string bytes = read_text(at("a.h5"));
+  const H5File image = H5File::open_image(
+      std::span(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()), "image.h5");
+  EXPECT_EQ(image.read_2d("/sigma").data, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(image.read_string("grid"), "cartesian");
+  const std::string garbage = "not an HDF5 file at all";
+  expect_error<InputError>([&] {
+    H5File::open_image(std::span(reinterpret_cast<const unsigned char*>(garbage.data()), garbage.size()), "g.h5");
+  }, "g.h5: cannot open as HDF5");
 }
 
 // ---- provenance -----------------------------------------------------------------------------------
