@@ -63,4 +63,10 @@ if(DISKGRAV_TESTS)
   add_test(NAME cli_threads
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_threads.py $<TARGET_FILE:diskgrav>)
   set_tests_properties(cli_full_disk cli_signals cli_threads PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=2")
+  if(DISKGRAV_MPI)
+    # Rank 0's disk fills under mpirun: exit 1 from the job, one line from rank 0, nothing left.
+    diskgrav_add_mpi_test(cli_full_disk_mpi RANKS 2
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_full_disk.py $<TARGET_FILE:diskgrav>
+              $<TARGET_FILE:enospc_shim> ${PROJECT_SOURCE_DIR}/scenes @MPIRUN@)
+  endif()
 endif()

@@ -4,7 +4,9 @@ handler once crashed after a failed close), and leaves no output, no temporary f
 result byte for byte. The disk fills by fault injection (enospc_shim.c: write/pwrite/writev fail with
 ENOSPC after N bytes) at several N, always; and on a real 2 MB tmpfs where this machine lets us mount one.
 
-Usage: cli_full_disk.py DISKGRAV ENOSPC_SHIM SCENES_DIR"""
+Usage: cli_full_disk.py DISKGRAV ENOSPC_SHIM SCENES_DIR [MPIRUN...]
+With a launcher (the cli_full_disk_mpi case) only rank 0's disk fills, under mpirun: every rank exits,
+the job with 1, and rank 0 says why."""
 import os
 import shutil
 import subprocess
@@ -52,6 +54,36 @@ def expect_full(name, r, folder, expected_entries, earlier=None):
             if f.read() != data:
                 failures.append(f"{name}: the earlier result {path} changed")
 
+
+def finish():
+    shutil.rmtree(tmp, ignore_errors=True)
+    for f in failures:
+        print("FAIL:", f)
+    sys.exit(1 if failures else 0)
+
+
+if len(sys.argv) > 4:
+    launcher = sys.argv[4].split()
+    work = os.path.join(tmp, "mpi")
+    os.mkdir(work)
+    inp, out = density(os.path.join(work, "in.h5"), 64), os.path.join(work, "out.h5")
+    r = potential(inp, out)
+    with open(out, "rb") as f:
+        earlier = f.read()
+    for after in (0, 50_000):
+        rank0_shim = (f'if [ "$OMPI_COMM_WORLD_RANK" = 0 ]; then export LD_PRELOAD={shim} '
+                      f'DISKGRAV_ENOSPC_AFTER={after}; fi; exec "$0" "$@"')
+        r = subprocess.run(launcher + ["sh", "-c", rank0_shim, exe, "potential", "--input", inp, "--output", out,
+                                       "--planner", "estimate", "--threads", "1"],
+                           capture_output=True, text=True, timeout=120)
+        ours = [l for l in r.stderr.splitlines() if l.startswith("diskgrav:")]
+        entries = sorted(os.listdir(work))
+        with open(out, "rb") as f:
+            kept = f.read() == earlier
+        if r.returncode != 1 or len(ours) != 1 or "No space left on device" not in ours[0] or not kept or \
+                entries != ["in.h5", "out.h5"]:
+            failures.append(f"mpi N={after}: rc={r.returncode} ours={ours} left={entries} earlier kept={kept}")
+    finish()
 
 # --- fault injection: every N, over an earlier result and into a new name ---------------------------
 work = os.path.join(tmp, "shim")
@@ -106,7 +138,4 @@ else:
     finally:
         subprocess.run(["umount", small])
 
-shutil.rmtree(tmp, ignore_errors=True)
-for f in failures:
-    print("FAIL:", f)
-sys.exit(1 if failures else 0)
+finish()

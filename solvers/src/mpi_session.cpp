@@ -50,7 +50,7 @@ int ranks_on_node(MPI_Comm comm) {
 }
 
 void collectively(MPI_Comm comm, const std::function<void()>& body) {
-  int kind = 0;  // 0 none, 1 InputError, 2 SolveError, 3 other
+  int kind = 0;  // 0 none, 1 InputError, 2 SolveError, 3 other, 4 EnvironmentError
   std::string message;
   try {
     body();
@@ -58,6 +58,8 @@ void collectively(MPI_Comm comm, const std::function<void()>& body) {
     kind = 1, message = e.what();
   } catch (const SolveError& e) {
     kind = 2, message = e.what();
+  } catch (const EnvironmentError& e) {
+    kind = 4, message = e.what();
   } catch (const std::exception& e) {
     kind = 3, message = e.what();
   }
@@ -71,6 +73,7 @@ void collectively(MPI_Comm comm, const std::function<void()>& body) {
   MPI_Bcast(message.data(), header[1], MPI_CHAR, first, comm);
   if (header[0] == 1) throw InputError(message);
   if (header[0] == 2) throw SolveError(message);
+  if (header[0] == 4) throw EnvironmentError(message);
   throw std::runtime_error(message);
 }
 
