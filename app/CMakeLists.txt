@@ -59,7 +59,8 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_full_disk.py $<TARGET_FILE:diskgrav>
                    $<TARGET_FILE:enospc_shim> ${PROJECT_SOURCE_DIR}/scenes)
   add_test(NAME cli_signals
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_signals.py $<TARGET_FILE:diskgrav>)
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_signals.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes)
   add_test(NAME cli_threads
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_threads.py $<TARGET_FILE:diskgrav>)
   set_tests_properties(cli_full_disk cli_signals cli_threads PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=2")

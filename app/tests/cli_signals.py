@@ -4,7 +4,9 @@ about 100 MB out) end it by that signal and leave neither the temporary file nor
 result (docs/reliability.md "Signals"). What no handler sees (SIGKILL) the next writer of the same name
 cleans: it removes an unlocked ".NAME.tmp.*" whatever its PID and keeps one a live writer holds locked.
 
-Usage: cli_signals.py DISKGRAV"""
+An SPH run, which handles Ctrl-C itself (cli_sph.py), leaves no temporary snapshot on SIGTERM either.
+
+Usage: cli_signals.py DISKGRAV SCENES_DIR"""
 import fcntl
 import hashlib
 import os
@@ -19,7 +21,7 @@ import time
 import h5py
 import numpy as np
 
-exe = sys.argv[1]
+exe, scenes = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="diskgrav_signals_")
 failures = []
 n = 2048
@@ -98,6 +100,31 @@ os.close(held)  # the live writer is gone now: the next run removes its file too
 r = subprocess.run(command, capture_output=True, text=True, timeout=120)
 if r.returncode != 0 or temporaries():
     failures.append(f"after the lock's release: rc={r.returncode} left={temporaries()}")
+
+# SIGTERM to `diskgrav sph` while a snapshot is being written (polled for; its default action ends the
+# run, the snapshot handler having removed the temporary file first).
+run_dir = os.path.join(tmp, "sph")
+outputs = "[" + ",".join(f"{0.02 * k:.2f}" for k in range(1, 100)) + "]"
+p = subprocess.Popen([exe, "sph", os.path.join(scenes, "hot-disk.toml"), "--set", "particles=20000", "--set",
+                      f"run.outputs={outputs}", "--quiet", "--out", run_dir],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+deadline, sent = time.monotonic() + 200, False
+while p.poll() is None and time.monotonic() < deadline and not sent:
+    try:
+        for name in os.listdir(run_dir):
+            if ".tmp." in name and os.stat(os.path.join(run_dir, name)).st_size > 0:
+                os.kill(p.pid, signal.SIGTERM)
+                sent = True
+                break
+    except FileNotFoundError:
+        pass
+    time.sleep(0.0002)
+if not sent:
+    p.kill()
+p.wait()
+left = [f for f in os.listdir(run_dir) if ".tmp." in f] if os.path.isdir(run_dir) else []
+if not sent or p.returncode != -signal.SIGTERM or left:
+    failures.append(f"sph SIGTERM mid-snapshot: sent={sent} rc={p.returncode} left={left}")
 
 shutil.rmtree(tmp, ignore_errors=True)
 for f in failures:
