@@ -142,6 +142,9 @@ void AtomicOutput::create_locked_temp() {
     fd_ = ::open(temp_.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (fd_ < 0)
       throw EnvironmentError(cannot + "cannot create " + temp_.string() + " (" + std::strerror(errno) + ")");
+    // Another writer of this process holds the same temporary (a command reserved the name before
+    // its run, then writes it): its lock already marks the file live, and would refuse ours.
+    if (registrations(temp_) > 1) return;
     const int err = try_lock(fd_);
     // A file system without OFD locks still writes atomically; only the stale sweep cannot judge it.
     if (err == EINVAL || err == ENOLCK || err == ENOSYS) return;

@@ -78,4 +78,11 @@ int registered_temps() {
   return count;
 }
 
+int registrations(const std::filesystem::path& path) {
+  const std::string text = std::filesystem::absolute(path).string();
+  int count = 0;
+  for (const Slot& s : slots) count += s.state.load(std::memory_order_acquire) == 2 && text == s.path;
+  return count;
+}
+
 }  // namespace diskgrav

@@ -225,6 +225,18 @@ TEST_F(Atomic, StaleTempIsRemovedLockedOneKept) {
   EXPECT_EQ(entries(), std::set<std::string>{".other.h5.tmp.999999999"});
 }
 
+// accuracy and stability reserve their output name before the run, then write it atomically.
+TEST_F(Atomic, ReservedNameThenWrittenInOneProcess) {
+  write_text(at("summary.json"), "old");
+  {
+    const AtomicOutput reserved(at("summary.json"));
+    diskgrav::write_text_atomically(at("summary.json"), "new");
+    EXPECT_EQ(read_text(at("summary.json")), "new");
+  }
+  EXPECT_EQ(read_text(at("summary.json")), "new");
+  EXPECT_EQ(entries(), std::set<std::string>{"summary.json"});
+}
+
 TEST_F(Atomic, MessagesNameTheFinalFile) {
   EXPECT_EQ(diskgrav::final_name_of("run/.snapshot_0001.h5.tmp.4242"), fs::path("run/snapshot_0001.h5"));
   EXPECT_EQ(diskgrav::final_name_of(".out.h5.tmp.7"), fs::path("out.h5"));

@@ -18,5 +18,9 @@ int register_temp(const std::filesystem::path& path);
 void unregister_temp(int slot);
 // The registered paths' count (for tests).
 int registered_temps();
+// How many slots hold PATH (as register_temp records it): 2 or more when this process has two writers
+// of one final name at once (a command that reserves its output name before a long run, then writes
+// it with write_text_atomically).
+int registrations(const std::filesystem::path& path);
 
 }  // namespace diskgrav
