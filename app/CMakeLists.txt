@@ -62,7 +62,8 @@ if(DISKGRAV_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_signals.py $<TARGET_FILE:diskgrav>
                    ${PROJECT_SOURCE_DIR}/scenes)
   add_test(NAME cli_threads
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_threads.py $<TARGET_FILE:diskgrav>)
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_threads.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes)
   set_tests_properties(cli_full_disk cli_signals cli_threads PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=2")
   if(DISKGRAV_MPI)
     # Rank 0's disk fills under mpirun: exit 1 from the job, one line from rank 0, nothing left.

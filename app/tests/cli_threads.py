@@ -3,7 +3,9 @@
 96000` once crashed in libgomp (and 50000 ended in "Thread creation failed"). The capped run computes
 what a run with exactly the cores does, bit for bit.
 
-Usage: cli_threads.py DISKGRAV"""
+The same for an SPH scene's `gravity.threads = 100000`.
+
+Usage: cli_threads.py DISKGRAV SCENES_DIR"""
 import os
 import shutil
 import subprocess
@@ -13,7 +15,7 @@ import tempfile
 import h5py
 import numpy as np
 
-exe = sys.argv[1]
+exe, scenes = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="diskgrav_threads_")
 failures = []
 cores = len(os.sched_getaffinity(0))
@@ -50,6 +52,13 @@ for threads in (96000, 50000, cores + 1):
     if recorded != cores or not np.array_equal(capped, reference):
         failures.append(f"--threads {threads}: threads attribute {recorded}, phi equal: "
                         f"{np.array_equal(capped, reference)}")
+
+r = subprocess.run([exe, "sph", os.path.join(scenes, "hot-disk.toml"), "--set", "particles=2000", "--set", "t_end=0.05",
+                    "--set", "gravity.threads=100000", "--quiet", "--out", os.path.join(tmp, "sph")],
+                   capture_output=True, text=True, timeout=120)
+notes = [l for l in r.stderr.splitlines() if l.startswith("diskgrav: note:")]
+if r.returncode != 0 or len(notes) != 1 or f"using {cores}" not in notes[0]:
+    failures.append(f"sph gravity.threads=100000: rc={r.returncode} stderr={r.stderr!r}")
 
 shutil.rmtree(tmp, ignore_errors=True)
 for f in failures:
