@@ -4,7 +4,8 @@ function(diskgrav_add_gtest name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120
+  math(EXPR timeout "120 * ${DISKGRAV_TIMEOUT_SCALE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT ${timeout}
                        ENVIRONMENT "OMP_NUM_THREADS=2")
 endfunction()
 
@@ -27,7 +28,8 @@ function(diskgrav_add_mpi_test name)
       list(TRANSFORM command REPLACE "^@MPIRUN@$" "${launcher_text}")
     endif()
     add_test(NAME ${name}_np${k} COMMAND ${command})
-    set_tests_properties(${name}_np${k} PROPERTIES TIMEOUT 60 PROCESSORS ${k} ENVIRONMENT
+    math(EXPR timeout "60 * ${DISKGRAV_TIMEOUT_SCALE}")
+    set_tests_properties(${name}_np${k} PROPERTIES TIMEOUT ${timeout} PROCESSORS ${k} ENVIRONMENT
       "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endfunction()
@@ -45,7 +47,9 @@ endfunction()
 # and UBSan. solvers_alloc_tests is left out there by design: it replaces malloc to prove the solve
 # allocates nothing, which the sanitizer's own allocator contradicts.
 option(DISKGRAV_SANITIZE "Build with -fsanitize=address,undefined (scripts/test --sanitize)" OFF)
+set(DISKGRAV_TIMEOUT_SCALE 1)  # the gtest and MPI cases' time limits, scaled in the slower sanitizer build
 if(DISKGRAV_SANITIZE)
+  set(DISKGRAV_TIMEOUT_SCALE 5)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
