@@ -14,6 +14,7 @@
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/provenance.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "world.hpp"
 #ifdef DISKGRAV_HAVE_MPI
 #include "diskgrav/mpi_cartesian_solver.hpp"

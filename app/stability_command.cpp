@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "world.hpp"
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"

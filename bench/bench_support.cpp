@@ -8,6 +8,7 @@
 
 #include "diskgrav/memory.hpp"
 #include "diskgrav/provenance.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace diskgrav::bench {
 

@@ -21,20 +21,8 @@
 
 namespace diskgrav {
 
-AccelMethod parse_accel(std::string_view name) {
-  if (name == "fd") return AccelMethod::finite_difference;
-  if (name == "kernel") return AccelMethod::kernel;
-  throw InputError("unknown acceleration method '" + std::string(name) + "' (known: fd, kernel)");
-}
-
 std::string_view accel_method_name(AccelMethod m) {
   return m == AccelMethod::kernel ? "kernel" : "fd";
-}
-
-Precision parse_precision(std::string_view name) {
-  if (name == "double") return Precision::double_precision;
-  if (name == "single") return Precision::single_precision;
-  throw InputError("unknown precision '" + std::string(name) + "' (known: double, single)");
 }
 
 std::string_view precision_name(Precision p) {

@@ -27,18 +27,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 }  // namespace
 
-SolveMethod parse_solve_method(std::string_view name) {
-  if (name == "sor") return SolveMethod::sor;
-  if (name == "direct") return SolveMethod::direct;
-  throw InputError("unknown method '" + std::string(name) + "' (known: sor, direct)");
-}
 std::string_view solve_method_name(SolveMethod m) { return m == SolveMethod::sor ? "sor" : "direct"; }
 
-StartMode parse_start_mode(std::string_view name) {
-  for (StartMode s : {StartMode::warm, StartMode::cold, StartMode::boundary})
-    if (start_mode_name(s) == name) return s;
-  throw InputError("unknown start '" + std::string(name) + "' (known: warm, cold, boundary)");
-}
 std::string_view start_mode_name(StartMode s) {
   switch (s) {
     case StartMode::warm: return "warm";

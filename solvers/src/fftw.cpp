@@ -1,4 +1,4 @@
-// The FFTW layer: planner flags by name, buffers, threads, wisdom, and the bare-pair reference timing.
+// The FFTW layer: planner flags and names, buffers, threads, wisdom, and the bare-pair reference timing.
 #include "diskgrav/fftw.hpp"
 
 #include <fftw3.h>
@@ -32,14 +32,6 @@ bool& wisdom_changed() {
 }
 std::filesystem::path single_wisdom(const std::filesystem::path& path) { return path.string() + ".single"; }
 }  // namespace
-
-Planner parse_planner(std::string_view name) {
-  for (Planner p : {Planner::estimate, Planner::measure, Planner::patient, Planner::exhaustive,
-                    Planner::wisdom_only})
-    if (planner_name(p) == name) return p;
-  throw InputError("unknown FFTW planner '" + std::string(name) +
-                   "' (known: estimate, measure, patient, exhaustive, wisdom-only)");
-}
 
 std::string_view planner_name(Planner p) {
   switch (p) {

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "diskgrav/error.hpp"
-
 namespace diskgrav {
 
 namespace {
@@ -40,18 +38,6 @@ double line_integral(double x, double y1, double y2) {
 
 }  // namespace
 
-KernelSpec parse_kernel(std::string_view name, double softening) {
-  for (KernelKind k : all_kinds) {
-    if (kernel_name(k) != name) continue;
-    if (k == KernelKind::softened && !(softening > 0 && std::isfinite(softening)))
-      throw InputError("kernel 'softened' needs a positive --softening length");
-    return {k, k == KernelKind::softened ? softening : 0.0};
-  }
-  std::string known;
-  for (const auto& n : kernel_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("unknown kernel '" + std::string(name) + "' (known: " + known + ")");
-}
-
 std::string_view kernel_name(KernelKind k) {
   switch (k) {
     case KernelKind::paper: return "paper";
@@ -62,6 +48,8 @@ std::string_view kernel_name(KernelKind k) {
   }
   return "?";
 }
+
+std::vector<KernelKind> kernel_kinds() { return {all_kinds.begin(), all_kinds.end()}; }
 
 std::vector<std::string> kernel_names() {
   std::vector<std::string> names;

@@ -15,6 +15,7 @@
 #include "diskgrav/error.hpp"
 #include "diskgrav/memory.hpp"
 #include "diskgrav/mpi_session.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace diskgrav {
 

@@ -1,10 +1,11 @@
-// The solver factory: SolverConfig's named constructors (the grid from the caller's lengths), its
-// checks, and make_solver.
+// The solver factory: the option names parsed into enums (the only place a name is parsed), SolverConfig's
+// named constructors (the grid from the caller's lengths), its checks, and make_solver.
 #include "diskgrav/solver_factory.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string>
 
 #include "diskgrav/error.hpp"
 
@@ -24,6 +25,50 @@ std::string_view solver_kind_name(SolverKind kind) {
     case SolverKind::polar: return "polar";
   }
   return "?";
+}
+
+KernelSpec parse_kernel(std::string_view name, double softening) {
+  for (KernelKind k : kernel_kinds()) {
+    if (kernel_name(k) != name) continue;
+    if (k == KernelKind::softened && !(softening > 0 && std::isfinite(softening)))
+      throw InputError("kernel 'softened' needs a positive --softening length");
+    return {k, k == KernelKind::softened ? softening : 0.0};
+  }
+  std::string known;
+  for (const auto& n : kernel_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("unknown kernel '" + std::string(name) + "' (known: " + known + ")");
+}
+
+AccelMethod parse_accel(std::string_view name) {
+  if (name == "fd") return AccelMethod::finite_difference;
+  if (name == "kernel") return AccelMethod::kernel;
+  throw InputError("unknown acceleration method '" + std::string(name) + "' (known: fd, kernel)");
+}
+
+Precision parse_precision(std::string_view name) {
+  if (name == "double") return Precision::double_precision;
+  if (name == "single") return Precision::single_precision;
+  throw InputError("unknown precision '" + std::string(name) + "' (known: double, single)");
+}
+
+Planner parse_planner(std::string_view name) {
+  for (Planner p : {Planner::estimate, Planner::measure, Planner::patient, Planner::exhaustive,
+                    Planner::wisdom_only})
+    if (planner_name(p) == name) return p;
+  throw InputError("unknown FFTW planner '" + std::string(name) +
+                   "' (known: estimate, measure, patient, exhaustive, wisdom-only)");
+}
+
+SolveMethod parse_solve_method(std::string_view name) {
+  if (name == "sor") return SolveMethod::sor;
+  if (name == "direct") return SolveMethod::direct;
+  throw InputError("unknown method '" + std::string(name) + "' (known: sor, direct)");
+}
+
+StartMode parse_start_mode(std::string_view name) {
+  for (StartMode s : {StartMode::warm, StartMode::cold, StartMode::boundary})
+    if (start_mode_name(s) == name) return s;
+  throw InputError("unknown start '" + std::string(name) + "' (known: warm, cold, boundary)");
 }
 
 SolverConfig SolverConfig::square(double half_width, double cell, const CartesianOptions& options) {

@@ -9,6 +9,7 @@
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/direct_sum.hpp"
 #include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "lone_particle.hpp"
 #include "serial_cic_deposit.hpp"
 

@@ -7,6 +7,7 @@
 
 #include "diskgrav/error.hpp"
 #include "diskgrav/green_kernel.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace diskgrav {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/cylindrical_solver.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "diskgrav/sph/gravity_coupling.hpp"
 #include "diskgrav/sph/initial_conditions.hpp"
 

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "diskgrav/warm_start.hpp"
 
 namespace diskgrav {
@@ -79,7 +80,7 @@ AccuracyRow cartesian_row(const AnalyticDisk& disk, int n, const CartesianGrid& 
   if (dist.cartesian) {
     solver = dist.cartesian(grid, options, setup_seconds);
   } else {
-    solver = make_cartesian_solver(grid, options);
+    solver = make_solver(SolverConfig::of_grid(grid, options));
     setup_seconds = solver->setup_seconds();
   }
   const std::vector<double>& sigma = solver->sampling() == Sampling::point ? plain.sigma_point : plain.sigma_average;
@@ -126,7 +127,8 @@ AccuracyRow cylindrical_measured(CylindricalSolver& solver, const SolveReport& r
 // One cylindrical row: a cold solve of the matched grid to the tolerance, or the direct method.
 AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
                             SolveMethod method, int order, const AccuracyConfig& cfg) {
-  CylindricalSolver solver(grid, cylindrical_options(method, order, cfg));
+  auto solver =
+      make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(grid, cylindrical_options(method, order, cfg)));
   solver.load_grid(ref.sigma_average);
   AccuracyRow row = cylindrical_measured(solver, solver.solve(), disk, n, ref, method, order);
   if (method == SolveMethod::sor) row.start = "cold";
@@ -139,7 +141,8 @@ AccuracyRow cylindrical_row(const AnalyticDisk& disk, int n, const CylindricalGr
 // `budget` sweeps per harmonic from it. Errors against the turned disk's reference, time the SOR solve.
 std::vector<AccuracyRow> warm_rows(const AnalyticDisk& disk, int n, const CylindricalGrid& grid, const Reference& ref,
                                    const Reference& turned, int order, const AccuracyConfig& cfg) {
-  CylindricalSolver solver(grid, cylindrical_options(SolveMethod::sor, order, cfg));
+  auto solver =
+      make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(grid, cylindrical_options(SolveMethod::sor, order, cfg)));
   std::vector<AccuracyRow> rows;
   for (long budget : cfg.warm_iterations) {
     prime_warm_start(solver, ref.sigma_average, turned.sigma_average);

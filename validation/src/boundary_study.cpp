@@ -10,9 +10,9 @@
 #include <memory>
 #include <vector>
 
-#include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/multipole_boundary.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "direct_sum_boundary.hpp"
 #include "study_support.hpp"
 
@@ -78,7 +78,7 @@ StudyGrid study_grid(const BoundaryConfig& cfg, const AnalyticDisk& disk, double
   c.o.control.method = SolveMethod::direct;  // no iteration error: what is left is boundary + interior
   c.domain = CylindricalSolver::resolve_domain(c.g, c.o);
   {
-    CylindricalSolver sampler(c.g, c.o);
+    auto sampler = make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(c.g, c.o));
     sampler.load_profile(disk);
     c.sigma = copy_of(sampler.density());
   }
@@ -93,7 +93,7 @@ std::vector<double> infinite_order_solution(const StudyGrid& c) {
   CylindricalOptions o = c.o;
   auto direct_sum = c.direct_sum;
   o.exact_boundary = [direct_sum](double r, double phi, double z) { return (*direct_sum)(r, phi, z); };
-  CylindricalSolver infinite(c.g, o);
+  auto infinite = make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(c.g, o));
   infinite.load_grid(c.sigma);
   infinite.solve();
   return copy_of(infinite.phi());
@@ -122,7 +122,7 @@ void measure_floor(BoundarySeries& s, const StudyGrid& c, const std::vector<doub
 BoundaryRow order_row(const StudyGrid& c, const std::vector<double>& reference, int order, double disk_radius) {
   CylindricalOptions o = c.o;
   o.multipole_order = order;
-  CylindricalSolver solver(c.g, o);
+  auto solver = make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(c.g, o));
   solver.load_grid(c.sigma);
   solver.solve();
   BoundaryRow row;

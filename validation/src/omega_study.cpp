@@ -10,6 +10,7 @@
 #include <map>
 
 #include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "study_support.hpp"
 
 namespace diskgrav {
@@ -150,7 +151,7 @@ OmegaStudy run_omega_study(const OmegaConfig& cfg, const std::function<void(cons
   o.control.start = StartMode::cold;  // every count from zero, so that counts at different omegas compare
   o.control.tol = cfg.tol;
   o.control.max_iter = cfg.max_iter;
-  CylindricalSolver solver(cfg.cylinder.grid(), o);
+  auto solver = make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(cfg.cylinder.grid(), o));
   solver.load_profile(*disk);
 
   OmegaStudy study{cfg, solver.domain(), disk->description(), {}, 0};

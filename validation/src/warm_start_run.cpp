@@ -7,6 +7,7 @@
 
 #include "diskgrav/error.hpp"
 #include "diskgrav/reference.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "diskgrav/warm_start.hpp"
 
 namespace diskgrav::study {
@@ -14,7 +15,7 @@ namespace diskgrav::study {
 WarmStartRun::WarmStartRun(const WarmStartConfig& cfg, const CylindricalGrid& g, std::vector<double> before,
                            std::vector<double> after, std::vector<double> reference, double floor)
     : cfg_(cfg),
-      solver_(g, options(cfg)),
+      solver_(make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(g, options(cfg)))),
       before_(std::move(before)),
       after_(std::move(after)),
       reference_(std::move(reference)),

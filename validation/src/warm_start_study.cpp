@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "diskgrav/cartesian_solver.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/reference.hpp"
+#include "diskgrav/solver_factory.hpp"
 #include "study_support.hpp"
 #include "warm_start_cases.hpp"
 #include "warm_start_run.hpp"
@@ -60,7 +60,8 @@ CartesianTiming time_cartesian(const AnalyticDisk& disk, const StudyCylinder& cy
   t.n = 2 * cyl.nr;
   const CartesianGrid grid = CartesianGrid::square(t.n, cyl.radius);
   t.h = grid.hx;
-  CartesianSolver solver(grid, {KernelSpec{}, AccelMethod::finite_difference, cyl.threads, cyl.planner});
+  auto solver = make_concrete_solver<CartesianSolver>(
+      SolverConfig::of_grid(grid, {KernelSpec{}, AccelMethod::finite_difference, cyl.threads, cyl.planner}));
   t.kernel = std::string(kernel_name(solver.settings().kernel.kind));
   if (solver.sampling() != Sampling::point) throw std::logic_error("time_cartesian needs a point-sampled kernel");
   const Reference ref = point_reference(disk, grid);
@@ -88,7 +89,7 @@ WarmStartStudy run_warm_start_study(const WarmStartConfig& cfg, const std::funct
   const CylindricalGrid g = cfg.cylinder.grid();
   CylindricalOptions o = WarmStartRun::options(cfg);
   o.control.method = SolveMethod::direct;
-  CylindricalSolver direct(g, o);  // the converged answers: the same equations solved exactly
+  auto direct = make_concrete_solver<CylindricalSolver>(SolverConfig::of_grid(g, o));  // the converged answers: the same equations solved exactly
 
   WarmStartStudy study{cfg, direct.domain(), {}, 0, 0};
   std::vector<double> sweep_seconds;

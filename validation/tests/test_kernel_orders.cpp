@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "diskgrav/accuracy.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 #ifndef DISKGRAV_TEST_DATA
 #error "DISKGRAV_TEST_DATA must name the folder of kernel_orders.tsv"

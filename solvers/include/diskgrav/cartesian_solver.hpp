@@ -22,12 +22,10 @@ enum class AccelMethod {
   finite_difference,  // second-order central differences of Phi (one-sided at the grid edge)
   kernel,             // convolution with the force kernel D = -grad K, sharing the forward transform
 };
-AccelMethod parse_accel(std::string_view name);  // "fd", "kernel"
 std::string_view accel_method_name(AccelMethod m);
 
 // Precision of the transforms and the kernel spectrum (Phi and g are returned as double either way).
 enum class Precision { double_precision, single_precision };
-Precision parse_precision(std::string_view name);  // "double", "single"
 std::string_view precision_name(Precision p);
 
 struct CartesianOptions {

@@ -31,7 +31,6 @@ enum class SolveMethod {
   sor,     // block SOR, radial lines solved exactly, over-relaxed (the paper's method)
   direct,  // the same discrete equations solved exactly: DCT-IV in z, one tridiagonal solve in r per mode
 };
-SolveMethod parse_solve_method(std::string_view name);  // "sor", "direct"
 std::string_view solve_method_name(SolveMethod m);
 
 enum class StartMode {
@@ -39,7 +38,6 @@ enum class StartMode {
   cold,      // from zero
   boundary,  // from the side boundary value of each line, times the regular profile (r / R)^m
 };
-StartMode parse_start_mode(std::string_view name);  // "warm", "cold", "boundary"
 std::string_view start_mode_name(StartMode s);
 
 // How solves iterate. May change between solves (set_control) without losing the warm state.

@@ -15,8 +15,8 @@ namespace diskgrav {
 
 enum class Planner { estimate, measure, patient, exhaustive, wisdom_only };
 
-// "estimate", "measure", "patient", "exhaustive", "wisdom-only"; throws InputError otherwise.
-Planner parse_planner(std::string_view name);
+// Its names: "estimate", "measure", "patient", "exhaustive", "wisdom-only" (parse_planner in
+// solver_factory.hpp).
 std::string_view planner_name(Planner p);
 unsigned planner_flags(Planner p);
 

@@ -24,11 +24,10 @@ struct KernelSpec {
   double softening = 0;  // eps, for `softened` only
 };
 
-// "paper", "cell-average", "integrated", "lattice", "softened"; throws InputError otherwise (and for
-// `softened` without a positive softening).
-KernelSpec parse_kernel(std::string_view name, double softening = 0);
+// "paper", "cell-average", "integrated", "lattice", "softened" (parse_kernel in solver_factory.hpp).
 std::string_view kernel_name(KernelKind k);
 std::vector<std::string> kernel_names();
+std::vector<KernelKind> kernel_kinds();  // every kind, in the order of kernel_names()
 Sampling kernel_sampling(KernelKind k);
 
 // Self term of the punctured lattice sum that makes sum_{(i,j) != 0} q/r + q K(0,0) third-order

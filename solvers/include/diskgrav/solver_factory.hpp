@@ -3,8 +3,8 @@
 // make_concrete_solver<T>() as its concrete type for timed loops without a virtual call. The grid is
 // derived from the caller's lengths here and only here (named constructors), so a solver's domain and
 // the config's kept_radius() / cell_size() agree by construction. Option names given as strings (CLI
-// flags, scene keys) are turned into the options' enums here only (parse_solver_kind,
-// SolverConfig::set_names), once, while reading; SolverConfig holds no strings.
+// flags, scene keys, Python keywords) are turned into the options' enums here only (the parse_*
+// functions, SolverConfig::set_names), once, while reading; SolverConfig holds no strings.
 #pragma once
 #include <memory>
 #include <string>
@@ -20,6 +20,16 @@ namespace diskgrav {
 enum class SolverKind { cartesian, cylindrical, polar };
 SolverKind parse_solver_kind(std::string_view name);  // "cartesian", "cylindrical", "polar"; InputError otherwise
 std::string_view solver_kind_name(SolverKind kind);
+
+// The options' names (the inverses are the *_name functions beside each enum); each throws InputError
+// naming the known values.
+// "paper", "cell-average", "integrated", "lattice", "softened"; `softened` needs a positive softening.
+KernelSpec parse_kernel(std::string_view name, double softening = 0);
+AccelMethod parse_accel(std::string_view name);  // "fd", "kernel"
+Precision parse_precision(std::string_view name);  // "double", "single"
+Planner parse_planner(std::string_view name);  // "estimate", "measure", "patient", "exhaustive", "wisdom-only"
+SolveMethod parse_solve_method(std::string_view name);  // "sor", "direct"
+StartMode parse_start_mode(std::string_view name);  // "warm", "cold", "boundary"
 
 // The options a user names (CLI flags, scene keys), as given.
 struct SolverNames {
