@@ -24,6 +24,7 @@ pybind11_add_module(diskgrav_python MODULE NO_EXTRAS  # NO_EXTRAS: no LTO (the l
   src/cartesian.cpp
   src/cylindrical.cpp
   src/disks.cpp
+  src/make_solver.cpp
 )
 target_link_libraries(diskgrav_python PRIVATE diskgrav_validation diskgrav_solvers)
 target_compile_options(diskgrav_python PRIVATE -Wall -Wextra)

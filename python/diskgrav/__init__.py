@@ -12,6 +12,9 @@ The C++ solvers of the diskgrav suite, without files in between:
     CylindricalSolver(nr, nphi, hr, *, nz=None, zmax=None, method="direct", ...)
         The cylindrical (angular FFT + direct or SOR) solver on [nphi][nr] arrays, warm-started across
         solves, with the iterations and residual of the last solve.
+    make_solver(kind, **options)
+        The solver of a kind the program's --solver names ("cartesian", "cylindrical"), built with
+        that class's keyword options.
     disks.make(name)
         An analytic disk with exact .sigma(x, y), .phi(x, y), .accel(x, y) for accuracy checks.
 
@@ -25,6 +28,6 @@ Grids: Cartesian cell (j, i) has its centre at (x0 + (i + 1/2) hx, y0 + (j + 1/2
 cell (k, i) at r = (i + 1/2) hr, phi = (k + 1/2) 2 pi / nphi (docs/file-formats.md "Array order").
 """
 from . import disks
-from ._diskgrav import CartesianSolver, CylindricalSolver, potential
+from ._diskgrav import CartesianSolver, CylindricalSolver, make_solver, potential
 
-__all__ = ["potential", "CartesianSolver", "CylindricalSolver", "disks"]
+__all__ = ["potential", "CartesianSolver", "CylindricalSolver", "make_solver", "disks"]

@@ -1,5 +1,5 @@
 # Type stub of the diskgrav package (python/src/*.cpp); docs/python.md describes the API.
-from typing import Literal, Optional, Sequence
+from typing import Any, Literal, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -93,3 +93,11 @@ class CylindricalSolver(_Solver):
         """Per harmonic m = 0 .. nphi/2: sweeps and residual share of the last solve."""
     def reset(self) -> None:
         """Forget the warm state."""
+
+@overload
+def make_solver(kind: Literal["cartesian"], **options: Any) -> CartesianSolver: ...
+@overload
+def make_solver(kind: Literal["cylindrical"], **options: Any) -> CylindricalSolver: ...
+@overload
+def make_solver(kind: str, **options: Any) -> Union[CartesianSolver, CylindricalSolver]:
+    """The solver of the kind the program's --solver names, built with that class's keyword options."""

@@ -10,5 +10,6 @@ void bind_solver(py::module_& m);       // solver.cpp: the shared base _Solver
 void bind_cartesian(py::module_& m);    // cartesian.cpp: CartesianSolver, potential()
 void bind_cylindrical(py::module_& m);  // cylindrical.cpp: CylindricalSolver
 void bind_disks(py::module_& m);        // disks.cpp: the submodule disks
+void bind_make_solver(py::module_& m);  // make_solver.cpp: make_solver(kind, **options)
 
 }  // namespace diskgrav::python

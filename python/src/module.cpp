@@ -22,4 +22,5 @@ PYBIND11_MODULE(_diskgrav, m) {
   diskgrav::python::bind_cartesian(m);
   diskgrav::python::bind_cylindrical(m);
   diskgrav::python::bind_disks(m);
+  diskgrav::python::bind_make_solver(m);
 }

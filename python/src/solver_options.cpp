@@ -1,38 +1,30 @@
-// The Python classes' options turned into a library solver (solver_options.hpp), as
-// app/potential_command.cpp's cartesian_backend() and cylindrical_backend() do.
+// The Python classes' options turned into a library solver (solver_options.hpp) through the solver
+// factory (docs/design.md "The solver factory"), as app/potential_command.cpp does.
 #include "solver_options.hpp"
 
-#include "diskgrav/cartesian_solver.hpp"
-#include "diskgrav/cylindrical_solver.hpp"
 #include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
 
 namespace diskgrav::python {
 
-namespace {
-
-void check_threads(int threads) {
-  if (threads < 0) throw InputError("threads must be 0 (all cores) or positive");
-}
-
-}  // namespace
-
 std::unique_ptr<GravitySolver> build_cartesian(const CartesianArgs& a) {
-  check_threads(a.threads);
-  const CartesianGrid grid{a.nx, a.ny, a.x0, a.y0, a.hx, a.hy};
-  grid.validate();
   CartesianOptions o;
-  o.kernel = parse_kernel(a.kernel, a.softening.value_or(0.0));
-  o.accel = parse_accel(a.accel);
-  o.planner = parse_planner(a.planner);
+  o.kernel.softening = a.softening.value_or(0.0);
   o.threads = a.threads;
-  o.precision = parse_precision(a.precision);
-  return make_cartesian_solver(grid, o);
+  SolverConfig config = SolverConfig::of_grid(CartesianGrid{a.nx, a.ny, a.x0, a.y0, a.hx, a.hy}, o);
+  config.validate();  // the grid and threads before the names, as the program
+  SolverNames names;
+  names.kernel = a.kernel;
+  names.accel = a.accel;
+  names.precision = a.precision;
+  names.planner = a.planner;
+  config.set_names(names);
+  return make_solver(config);
 }
 
 std::unique_ptr<GravitySolver> build_cylindrical(const CylindricalArgs& a) {
-  check_threads(a.threads);
-  const CylindricalGrid grid{a.nr, a.nphi, a.hr};
-  grid.validate();
+  // None is each harmonic's optimum; an explicit 0 is no over-relaxation factor at all.
+  if (a.omega && *a.omega == 0) throw InputError("omega = 0 is outside (0, 2), where SOR converges");
   CylindricalOptions o;
   o.nz = a.nz.value_or(0);
   o.zmax = a.zmax.value_or(0.0);
@@ -40,16 +32,16 @@ std::unique_ptr<GravitySolver> build_cylindrical(const CylindricalArgs& a) {
   o.omega = a.omega.value_or(0.0);
   o.softening = a.softening.value_or(0.0);
   o.threads = a.threads;
-  o.planner = parse_planner(a.planner);
-  o.control.method = parse_solve_method(a.method);
   o.control.start = StartMode::warm;  // warm starts across calls, as a time-stepping caller wants
   o.control.tol = a.tol;
   o.control.max_iter = a.max_iter;
   o.control.budget = a.budget.value_or(0);
-  o.control.validate();
-  if (a.omega && !(*a.omega > 0 && *a.omega < 2))
-    throw InputError("omega " + std::to_string(*a.omega) + " is outside (0, 2), where SOR converges");
-  return std::make_unique<CylindricalSolver>(grid, o);
+  SolverConfig config = SolverConfig::of_grid(CylindricalGrid{a.nr, a.nphi, a.hr}, o);
+  SolverNames names;
+  names.planner = a.planner;
+  names.method = a.method;
+  config.set_names(names);
+  return make_solver(config);
 }
 
 }  // namespace diskgrav::python

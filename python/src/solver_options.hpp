@@ -1,7 +1,6 @@
 // The Python classes' options turned into a library solver, with the program's option names, defaults
-// and checks (app/potential_command.cpp). The two builders are the only place that names a concrete
-// solver class: when the library's solver factory (docs/design.md "The solver factory") is in the tree,
-// each becomes "fill a SolverConfig, call make_solver" and nothing else here changes.
+// and checks (app/potential_command.cpp): each builder fills a SolverConfig and calls make_solver
+// (docs/design.md "The solver factory"); no concrete solver class is named here.
 #pragma once
 #include <memory>
 #include <optional>

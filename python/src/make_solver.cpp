@@ -1,0 +1,29 @@
+// diskgrav.make_solver(kind, **options): any solver the library's factory builds (docs/design.md
+// "The solver factory"), by the factory's kind name, with that kind's class's keyword options.
+#include <string>
+
+#include "bindings.hpp"
+#include "diskgrav/error.hpp"
+#include "diskgrav/solver_factory.hpp"
+
+namespace diskgrav::python {
+
+void bind_make_solver(py::module_& m) {
+  py::module_ module = m;
+  m.def(
+      "make_solver",
+      [module](const std::string& kind, const py::kwargs& options) -> py::object {
+        switch (parse_solver_kind(kind)) {  // ValueError naming the known kinds
+          case SolverKind::cartesian: return module.attr("CartesianSolver")(**options);
+          case SolverKind::cylindrical: return module.attr("CylindricalSolver")(**options);
+        }
+        throw InputError("unknown solver '" + kind + "'");
+      },
+      py::arg("kind"), R"doc(
+A solver of the named kind, as the program's ``--solver`` names it: "cartesian" (CartesianSolver)
+or "cylindrical" (CylindricalSolver). The keyword options are that class's constructor arguments,
+e.g. make_solver("cylindrical", nr=64, nphi=128, hr=1/32, method="sor"). ValueError for an
+unknown kind (naming the known ones) or a bad option, with the program's message.)doc");
+}
+
+}  // namespace diskgrav::python
