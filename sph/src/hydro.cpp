@@ -245,68 +245,104 @@ void Hydro::gradient_matrices(const Particles& p) {
       throw SolveError(fmt::format("SPH integral gradients: the neighbours of particle {} lie on a line", p.id[i]));
 }
 
-void Hydro::forces(Particles& p) {
-  const double gamma = params_.gamma;
-  const double alpha = params_.viscosity ? params_.alpha : 0.0;
-  const bool own = params_.cullen_dehnen;  // each particle's alpha, not alpha times a switch
-  const bool integral = params_.integral_gradients;
-  if (integral) gradient_matrices(p);
+namespace {
+
+// What a force pass holds fixed: the viscosity's coefficient and switch, and the gradient form.
+struct ForceTerms {
+  double gamma, alpha;
+  bool own;       // cullen_dehnen: each particle's alpha, not alpha times a switch
+  bool balsara;
+  bool integral;  // integral_gradients
+  const std::vector<double>&cxx, &cxy, &cyy;  // C_i of the integral gradients
   // The coefficient of a pair is scale (f_i + f_j) / 2: alpha times Balsara's f, alpha, or the
   // particles' own alpha_i.
-  const double scale = own ? 1.0 : alpha;
-  auto factor = [&](std::size_t k) {
+  double scale() const { return own ? 1.0 : alpha; }
+  double factor(const Particles& p, std::size_t k) const {
     if (own) return p.alpha[k];
-    if (!params_.balsara) return 1.0;
+    if (!balsara) return 1.0;
     return std::abs(p.divv[k]) / (std::abs(p.divv[k]) + std::abs(p.curlv[k]) + 1e-4 * p.sound[k] / p.h[k]);
-  };
+  }
+};
+
+// Particle i's sums over its neighbours; work: sum_j m_j v_ij . G_ij(h_i) (integral gradients only).
+struct ForceSums {
+  double ax = 0, ay = 0, heat = 0, work = 0, vsig_max = 0;
+};
+
+// The pair i, j of separation (dx, dy), r and relative velocity (vx, vy) with the integral gradients:
+// G_ij(h_i) and -G_ji(h_j), C (r_j - r_i) W, in place of grad_i W(h_i) / Omega_i and
+// grad_i W(h_j) / Omega_j. visc: Pi_ij.
+inline void add_integral_pair(const Particles& p, const std::vector<double>& cxx, const std::vector<double>& cxy,
+                              const std::vector<double>& cyy, std::size_t i, std::size_t j, double dx, double dy,
+                              double r, double vx, double vy, double pi_term, double visc, ForceSums& s) {
+  const double wi = WendlandC2::w(r, p.h[i]), wj = WendlandC2::w(r, p.h[j]);
+  const double gix = -(cxx[i] * dx + cxy[i] * dy) * wi, giy = -(cxy[i] * dx + cyy[i] * dy) * wi;
+  const double gjx = -(cxx[j] * dx + cxy[j] * dy) * wj, gjy = -(cxy[j] * dx + cyy[j] * dy) * wj;
+  const double pj_term = p.pressure[j] / (p.sigma[j] * p.sigma[j]);
+  const double gbx = 0.5 * (gix + gjx), gby = 0.5 * (giy + gjy);
+  s.ax -= p.m[j] * (pi_term * gix + pj_term * gjx + visc * gbx);
+  s.ay -= p.m[j] * (pi_term * giy + pj_term * gjy + visc * gby);
+  s.heat += p.m[j] * visc * (vx * gbx + vy * gby);
+  s.work += p.m[j] * (vx * gix + vy * giy);
+}
+
+// The same pair with the kernel gradients grad W(h_i) / Omega_i, grad W(h_j) / Omega_j; w: v_ij . r_ij / r.
+inline void add_kernel_pair(const Particles& p, std::size_t i, std::size_t j, double dx, double dy, double r,
+                            double w, double pi_term, double visc, bool viscous, ForceSums& s) {
+  const double gi = WendlandC2::dw_dr(r, p.h[i]), gj = WendlandC2::dw_dr(r, p.h[j]);
+  const double pj_term = p.pressure[j] / (p.omega[j] * p.sigma[j] * p.sigma[j]);
+  double scalar = p.m[j] * (pi_term * gi + pj_term * gj);  // times r_ij / r: the acceleration is -scalar r_ij/r
+  if (viscous) {
+    const double gbar = 0.5 * (gi + gj);
+    scalar += p.m[j] * visc * gbar;
+    s.heat += p.m[j] * visc * gbar * w;
+  }
+  s.ax -= scalar * dx / r;
+  s.ay -= scalar * dy / r;
+}
+
+// Pressure and viscous acceleration, dA/dt and the largest signal velocity of particle i from its
+// neighbours nb.
+void particle_forces(Particles& p, std::size_t i, const std::vector<std::size_t>& nb, const ForceTerms& t) {
+  const double si = p.sigma[i], ci = p.sound[i], gamma = t.gamma, scale = t.scale();
+  const double pi_term = p.pressure[i] / ((t.integral ? 1.0 : p.omega[i]) * si * si);
+  const double fi = t.factor(p, i);
+  ForceSums s;
+  s.vsig_max = 2 * ci;
+  for (std::size_t j : nb) {
+    if (j == i) continue;
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
+    if (r == 0) continue;
+    const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
+    const double w = (vx * dx + vy * dy) / r;
+    const double vsig = ci + p.sound[j] - 3 * std::min(w, 0.0);
+    s.vsig_max = std::max(s.vsig_max, vsig);
+    const bool viscous = w < 0 && t.alpha > 0;
+    // Pi_ij
+    const double visc = viscous ? -scale * 0.5 * (fi + t.factor(p, j)) * vsig * w / (si + p.sigma[j]) : 0.0;
+    if (t.integral)
+      add_integral_pair(p, t.cxx, t.cxy, t.cyy, i, j, dx, dy, r, vx, vy, pi_term, visc, s);
+    else
+      add_kernel_pair(p, i, j, dx, dy, r, w, pi_term, visc, viscous, s);
+  }
+  p.ax[i] = s.ax;
+  p.ay[i] = s.ay;
+  p.dentropy[i] = (gamma - 1) / (2 * std::pow(si, gamma - 1)) * s.heat;
+  // With integral gradients the pressure work on i, P_i / sigma_i^2 sum_j m_j v_ij . G_ij(h_i), is
+  // not the P_i / sigma_i^2 dsigma_i/dt = -P_i div v_i / sigma_i that A's constancy implies: A takes
+  // the difference, so that du_i/dt is the forces' work and the total energy is conserved.
+  if (t.integral) p.dentropy[i] += (gamma - 1) / std::pow(si, gamma - 1) * pi_term * (s.work + si * p.divv[i]);
+  p.vsig[i] = s.vsig_max;
+}
+
+}  // namespace
+
+void Hydro::forces(Particles& p) {
+  if (params_.integral_gradients) gradient_matrices(p);
+  const ForceTerms t{params_.gamma, params_.viscosity ? params_.alpha : 0.0, params_.cullen_dehnen, params_.balsara,
+                     params_.integral_gradients, cxx_, cxy_, cyy_};
   for_each_with_neighbours(cells_, p, true, [&](std::size_t i, const std::vector<std::size_t>& nb) {
-    const double hi = p.h[i], si = p.sigma[i], ci = p.sound[i];
-    const double pi_term = p.pressure[i] / ((integral ? 1.0 : p.omega[i]) * si * si);
-    const double fi = factor(i);
-    double ax = 0, ay = 0, heat = 0, work = 0, vsig_max = 2 * ci;  // work: sum_j m_j v_ij . G_ij(h_i)
-    for (std::size_t j : nb) {
-      if (j == i) continue;
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], r = std::sqrt(dx * dx + dy * dy);
-      if (r == 0) continue;
-      const double vx = p.vx[i] - p.vx[j], vy = p.vy[i] - p.vy[j];
-      const double w = (vx * dx + vy * dy) / r;
-      const double vsig = ci + p.sound[j] - 3 * std::min(w, 0.0);
-      vsig_max = std::max(vsig_max, vsig);
-      const bool viscous = w < 0 && alpha > 0;
-      // Pi_ij
-      const double visc = viscous ? -scale * 0.5 * (fi + factor(j)) * vsig * w / (si + p.sigma[j]) : 0.0;
-      if (integral) {
-        // G_ij(h_i) and -G_ji(h_j): C (r_j - r_i) W, in place of grad_i W(h_i) / Omega_i and grad_i W(h_j) / Omega_j
-        const double wi = WendlandC2::w(r, hi), wj = WendlandC2::w(r, p.h[j]);
-        const double gix = -(cxx_[i] * dx + cxy_[i] * dy) * wi, giy = -(cxy_[i] * dx + cyy_[i] * dy) * wi;
-        const double gjx = -(cxx_[j] * dx + cxy_[j] * dy) * wj, gjy = -(cxy_[j] * dx + cyy_[j] * dy) * wj;
-        const double pj_term = p.pressure[j] / (p.sigma[j] * p.sigma[j]);
-        const double gbx = 0.5 * (gix + gjx), gby = 0.5 * (giy + gjy);
-        ax -= p.m[j] * (pi_term * gix + pj_term * gjx + visc * gbx);
-        ay -= p.m[j] * (pi_term * giy + pj_term * gjy + visc * gby);
-        heat += p.m[j] * visc * (vx * gbx + vy * gby);
-        work += p.m[j] * (vx * gix + vy * giy);
-        continue;
-      }
-      const double gi = WendlandC2::dw_dr(r, hi), gj = WendlandC2::dw_dr(r, p.h[j]);
-      const double pj_term = p.pressure[j] / (p.omega[j] * p.sigma[j] * p.sigma[j]);
-      double scalar = p.m[j] * (pi_term * gi + pj_term * gj);  // times r_ij / r: the acceleration is -scalar r_ij/r
-      if (viscous) {
-        const double gbar = 0.5 * (gi + gj);
-        scalar += p.m[j] * visc * gbar;
-        heat += p.m[j] * visc * gbar * w;
-      }
-      ax -= scalar * dx / r;
-      ay -= scalar * dy / r;
-    }
-    p.ax[i] = ax;
-    p.ay[i] = ay;
-    p.dentropy[i] = (gamma - 1) / (2 * std::pow(si, gamma - 1)) * heat;
-    // With integral gradients the pressure work on i, P_i / sigma_i^2 sum_j m_j v_ij . G_ij(h_i), is
-    // not the P_i / sigma_i^2 dsigma_i/dt = -P_i div v_i / sigma_i that A's constancy implies: A takes
-    // the difference, so that du_i/dt is the forces' work and the total energy is conserved.
-    if (integral) p.dentropy[i] += (gamma - 1) / std::pow(si, gamma - 1) * pi_term * (work + si * p.divv[i]);
-    p.vsig[i] = vsig_max;
+    particle_forces(p, i, nb, t);
   });
 }
 

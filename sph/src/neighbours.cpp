@@ -54,6 +54,17 @@ void CellList::build(std::span<const double> x, std::span<const double> y, std::
   set_wide_cells_apart();
 }
 
+namespace {
+// The thresholds tried for setting cells apart: bin edges of log2(H / cell), 16 bins per octave from
+// H = cell (set_wide_cells_apart).
+constexpr int per_octave = 16, bins = 12 * per_octave;
+constexpr double tests_per_reach = 32;  // measured on the figure scenes and the hot disk at t = 24
+}  // namespace
+
+int CellList::bin_of(double h) const {
+  return std::min(bins - 1, static_cast<int>(std::floor(std::log2(h / cell_) * per_octave)));
+}
+
 void CellList::set_wide_cells_apart() {
   // Setting apart every cell whose largest h exceeds a threshold H_t leaves a box reaching the largest
   // h below it, about (2 h / cell + 2)^2 cells per query; each cell set apart, of largest h H, is
@@ -62,21 +73,29 @@ void CellList::set_wide_cells_apart() {
   // apart are cheaper as a plain list, one test each per query: whichever costs less is used. The
   // thresholds tried are bin edges of log2(H / cell), 16 bins per octave from H = cell: one pass over
   // the cells, no sort.
-  constexpr int per_octave = 16, bins = 12 * per_octave;
-  constexpr double tests_per_reach = 32;  // measured on the figure scenes and the hot disk at t = 24
+  const WideBins wide = bin_wide_cells();
+  const WideSplit split = choose_wide_split(wide);
+  h_box_ = bin_box_[split.bin];
+  any_wide_ = split.bin < bins && h_box_ < bin_box_[bins];
+  pyramid_ = any_wide_ && split.pyramid;
+  wide_list_.clear();
+  if (!any_wide_) return;
+  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+    if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= split.bin) wide_list_.push_back(c);
+  if (pyramid_) build_wide_pyramid();
+}
+
+CellList::WideBins CellList::bin_wide_cells() {
   bin_max_.assign(bins, 0.0);
   bin_reach_.assign(bins, 0.0);
   bin_count_.assign(bins, 0);
-  double below = 0, nonempty = 0;  // below: the largest h of the cells never set apart (H <= cell)
-  const auto bin_of = [&](double h) {
-    return std::min(bins - 1, static_cast<int>(std::floor(std::log2(h / cell_) * per_octave)));
-  };
+  WideBins w;
   for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
     if (start_[c] == start_[c + 1]) continue;
-    ++nonempty;
+    ++w.nonempty;
     const double h = hmax_[c];
     if (h <= cell_) {
-      below = std::max(below, h);
+      w.below = std::max(w.below, h);
       continue;
     }
     const int b = bin_of(h);
@@ -84,33 +103,30 @@ void CellList::set_wide_cells_apart() {
     bin_reach_[b] += (h / cell_ + 1) * (h / cell_ + 1);
     ++bin_count_[b];
   }
+  return w;
+}
+
+CellList::WideSplit CellList::choose_wide_split(const WideBins& wide) {
   const auto box_cells = [&](double h) { return (2 * h / cell_ + 2) * (2 * h / cell_ + 2); };
   // Threshold bin t: bins t and above are set apart; t = bins sets nothing apart.
   std::vector<double>& box_reach = bin_box_;  // the largest h of bins below t
-  box_reach.assign(bins + 1, below);
+  box_reach.assign(bins + 1, wide.below);
   for (int t = 1; t <= bins; ++t) box_reach[t] = std::max(box_reach[t - 1], bin_max_[t - 1]);
-  int best = bins;
-  bool pyramid = false;
+  WideSplit best{bins, false};
   double reached = 0, listed = 0, best_cost = box_cells(box_reach[bins]);
   for (int t = bins - 1; t >= 0; --t) {
-    reached += tests_per_reach * 3.141592653589793 * bin_reach_[t] / std::max(nonempty, 1.0);
+    reached += tests_per_reach * 3.141592653589793 * bin_reach_[t] / std::max(wide.nonempty, 1.0);
     listed += static_cast<double>(bin_count_[t]);
     const double cost = box_cells(box_reach[t]) + std::min(reached, listed);
     if (cost < best_cost) {
-      best = t;
+      best = {t, reached < listed};
       best_cost = cost;
-      pyramid = reached < listed;
     }
   }
-  h_box_ = box_reach[best];
-  any_wide_ = best < bins && h_box_ < box_reach[bins];
-  pyramid_ = any_wide_ && pyramid;
-  wide_list_.clear();
-  if (!any_wide_) return;
-  for (std::size_t c = 0; c + 1 < start_.size(); ++c)
-    if (start_[c] < start_[c + 1] && hmax_[c] > cell_ && bin_of(hmax_[c]) >= best) wide_list_.push_back(c);
-  if (!pyramid_) return;
-  // The pyramid of the cells set apart.
+  return best;
+}
+
+void CellList::build_wide_pyramid() {
   level_nx_.assign(1, nx_);
   level_ny_.assign(1, ny_);
   while (level_nx_.back() > 1 || level_ny_.back() > 1) {

@@ -36,6 +36,21 @@ class CellList {
   // minimises the expected cells a query tests. The wide cells found are merged with the box's in
   // cell-index order, which keeps every query's neighbour order that of a box over all cells.
   void set_wide_cells_apart();
+  // Its steps: the non-empty cells' largest h binned by log2(H / cell) (bin_max_, bin_reach_,
+  // bin_count_; below: the largest h <= cell, never set apart), the threshold bin of least expected
+  // cost (bin_box_: the box's reach for each) and whether the cells set apart go in the pyramid, and
+  // the pyramid of the cells set apart.
+  struct WideBins {
+    double below = 0, nonempty = 0;
+  };
+  struct WideSplit {
+    int bin;
+    bool pyramid;
+  };
+  int bin_of(double h) const;
+  WideBins bin_wide_cells();
+  WideSplit choose_wide_split(const WideBins& wide);
+  void build_wide_pyramid();
   // Appends to out the wide cells of pyramid level `level`, block (i, j), and below, that reach the
   // point (distance < max(radius, their largest h)).
   void collect_wide(int level, int i, int j, double xi, double yi, double radius, std::vector<std::size_t>& out) const;
