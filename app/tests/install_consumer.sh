@@ -23,6 +23,17 @@ consume() {
   echo "PASS: consumer $name"
 }
 
+# README.md's C++ example is the consumer's readme_example(), line for line: it compiles and runs here.
+readme=$(awk '/^```cpp$/ {f = 1; next} /^```$/ {f = 0} f && !/^#include/' "$here/../../README.md")
+example=$(awk '/README example end/ {f = 0} f {sub(/^  /, ""); print} /README example begin/ {f = 1}' \
+  "$here/consumer/main.cpp")
+if [ -z "$readme" ] || [ "$readme" != "$example" ]; then
+  diff <(echo "$readme") <(echo "$example") || true
+  echo "FAIL: README.md's C++ example differs from app/tests/consumer/main.cpp's readme_example()" >&2
+  exit 1
+fi
+
+echo "PASS: README example is the consumer's"
 consume "$here/consumer" cxx_only
 grep -q '^project(diskgrav_consumer CXX)$' "$here/consumer/CMakeLists.txt"
 grep -q 'CMAKE_CXX_STANDARD' "$here/consumer/CMakeLists.txt" && { echo "FAIL: consumer sets a standard" >&2; exit 1; }
@@ -34,4 +45,4 @@ sed 's/^project(diskgrav_consumer CXX)$/project(diskgrav_consumer)/' "$here/cons
   >"$tmp/c_and_cxx_src/CMakeLists.txt"
 grep -q '^project(diskgrav_consumer)$' "$tmp/c_and_cxx_src/CMakeLists.txt"
 consume "$tmp/c_and_cxx_src" c_and_cxx
-echo "2 passed, 0 failed"
+echo "3 passed, 0 failed"
