@@ -19,6 +19,7 @@ def test_make_solver_builds_each_kind_as_its_class():
     same = diskgrav.CylindricalSolver(16, 8, 1 / 16, method="sor", tol=1e-10, planner="estimate")
     assert type(cyl) is diskgrav.CylindricalSolver
     ring = random_density(8, 16)
+    ring[:, -4:] = 0  # the multipole boundary needs the outer rings empty
     assert np.array_equal(cyl.solve(ring), same.solve(ring))
     assert cyl.last_iterations == same.last_iterations > 0
 
