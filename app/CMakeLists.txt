@@ -6,6 +6,7 @@ add_executable(diskgrav
   accuracy_command.cpp
   stability_command.cpp
   sph_command.cpp
+  run_folder.cpp
   world.cpp
 )
 target_link_libraries(diskgrav PRIVATE diskgrav_sph diskgrav_validation diskgrav_io diskgrav_solvers CLI11::CLI11 fmt::fmt)
@@ -71,4 +72,13 @@ if(DISKGRAV_TESTS)
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_full_disk.py $<TARGET_FILE:diskgrav>
               $<TARGET_FILE:enospc_shim> ${PROJECT_SOURCE_DIR}/scenes @MPIRUN@)
   endif()
+  # Options refused as docs/cli.md states (tolerance, omega, sweeps, --output onto an input, the other
+  # grid's options, usage errors, oversized grids); the SPH output folder (earlier run, --replace, lock,
+  # mpirun, scene paths and names) and restarts (non-finite snapshots, --set keys).
+  add_test(NAME cli_options
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_options.py $<TARGET_FILE:diskgrav>)
+  add_test(NAME sph_cli_folder
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_sph_folder.py $<TARGET_FILE:diskgrav>
+                   ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(cli_options sph_cli_folder PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=2")
 endif()

@@ -3,6 +3,7 @@
 // (docs/mpi.md); rank 0 prints and writes.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "diskgrav/accuracy.hpp"
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
+#include "diskgrav/memory.hpp"
 #include "diskgrav/provenance.hpp"
 #include "diskgrav/solver_factory.hpp"
 #include "world.hpp"
@@ -60,6 +62,15 @@ struct AccuracyArgs {
   int threads = 0;
 };
 
+// The largest Cartesian grid's solver and its fields (density, exact and computed Phi and g, errors:
+// about eight n x n arrays), checked before anything is allocated.
+void require_grid_memory(const std::vector<int>& ns) {
+  const int n = *std::max_element(ns.begin(), ns.end());
+  const SolverConfig config = SolverConfig::of_grid(CartesianGrid::square(n, 1.0));
+  require_memory(config.memory_bytes() + 8 * config.cartesian_grid.cells() * sizeof(double),
+                 fmt::format("--n {}: the Cartesian grid {} x {}", n, n, n));
+}
+
 // The harness configuration from the options; unknown names and bad values fail here, before the run.
 AccuracyConfig accuracy_config(const AccuracyArgs& args) {
   if (args.solver != "cartesian" && args.solver != "cylindrical" && args.solver != "both")
@@ -71,7 +82,7 @@ AccuracyConfig accuracy_config(const AccuracyArgs& args) {
   cfg.methods = split_list(args.methods, {"sor", "direct"});
   cfg.multipole_orders = parse_numbers<int>("--multipole-order", args.multipole_orders, 0);
   for (const auto& m : cfg.methods) (void)parse_solve_method(m);
-  if (!(args.tol > 0)) throw InputError("--tol must be positive");
+  if (!(args.tol > 0 && args.tol < 1)) throw InputError(fmt::format("--tol {} must lie in (0, 1)", args.tol));
   cfg.tol = args.tol;
   if (!args.warm_iterations.empty()) cfg.warm_iterations = parse_numbers<long>("--warm-iterations", args.warm_iterations, 1);
   if (!std::isfinite(args.warm_rotation)) throw InputError("--warm-rotation must be finite");
@@ -79,6 +90,7 @@ AccuracyConfig accuracy_config(const AccuracyArgs& args) {
   cfg.disks = split_list(args.disks, disk_names());
   cfg.kernels = split_list(args.kernels, kernel_names());
   cfg.ns = parse_numbers<int>("--n", args.ns, 8);
+  require_grid_memory(cfg.ns);
   cfg.accel = parse_accel(args.accel);
   cfg.planner = parse_planner(args.planner);
   cfg.precisions.clear();

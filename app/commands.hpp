@@ -3,10 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <string>
 #include <algorithm>
+#include <filesystem>
+#include <initializer_list>
 #include <limits>
+#include <string>
+#include <system_error>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "diskgrav/error.hpp"
@@ -17,6 +21,18 @@ void add_potential_command(CLI::App& app);
 void add_accuracy_command(CLI::App& app);
 void add_stability_command(CLI::App& app);
 void add_sph_command(CLI::App& app);
+
+// Refuses an output that is one of the inputs (option, path; empty: not given) by any path: the same
+// name, ./name, a hard link or a symlink (std::filesystem::equivalent). Called before anything is
+// opened for writing, since the output's rename would replace the input.
+inline void require_distinct_output(const std::string& output,
+                                    std::initializer_list<std::pair<const char*, std::string>> inputs) {
+  for (const auto& [option, input] : inputs) {
+    std::error_code ec;  // either missing: not the same file
+    if (!input.empty() && (output == input || std::filesystem::equivalent(output, input, ec)))
+      throw InputError(fmt::format("--output {} is the {} file {}; the result would replace it", output, option, input));
+  }
+}
 
 // Comma-separated list of names, e.g. "paper,lattice"; "all" expands to `all`.
 inline std::vector<std::string> split_list(const std::string& s, const std::vector<std::string>& all) {

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <sstream>
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
   CLI::App app{"diskgrav: speed and accuracy of self-gravity solvers for thin gas disks"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version_text);
+  // A usage error is one line, like every other error (CLI11's own adds a second, and exits 104-114).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    return fmt::format("diskgrav: error: {} (--help lists the options)\n", what);
+  });
   diskgrav::add_potential_command(app);
   diskgrav::add_accuracy_command(app);
   diskgrav::add_stability_command(app);
@@ -67,6 +74,8 @@ int main(int argc, char** argv) {
       } catch (const CLI::ParseError& e) {  // the same on every rank: help or usage printed once
         std::ostringstream quiet;
         parse_code = print ? app.exit(e) : app.exit(e, quiet, quiet);
+        // A usage error (not help, --version or a subcommand's own exit code) is bad input.
+        if (parse_code != 0 && e.get_name() != "RuntimeError") parse_code = 2;
       }
     });
   } catch (const diskgrav::InputError& e) {

@@ -41,8 +41,24 @@ struct PotentialArgs {
   // --method --cold --softening) are bound straight into config.cylindrical; the density file gives
   // the kind and the grid, the factory the named options' enums (solver_config).
   bool cold = false;
+  double omega = 0;  // used only when --omega is given (no sentinel: each harmonic's optimum otherwise)
   SolverConfig config;
+  // The options of one grid kind only, to refuse by name those the input's grid does not use.
+  CLI::Option* omega_option = nullptr;
+  std::vector<CLI::Option*> cartesian_only, cylindrical_only;
 };
+
+// Every option given that the input's grid does not use, refused by name (a silently ignored
+// --method or --kernel would make the user believe it acted).
+void refuse_other_grid_options(const PotentialArgs& args, SolverKind kind) {
+  const bool cartesian = kind == SolverKind::cartesian;
+  std::string given;
+  for (const CLI::Option* o : cartesian ? args.cylindrical_only : args.cartesian_only)
+    if (o->count() > 0) given += (given.empty() ? "" : ", ") + o->get_name();
+  if (!given.empty())
+    throw InputError(fmt::format("{}: {} apply only to {} grids; this input is a {} grid", args.input, given,
+                                 cartesian ? "cylindrical" : "Cartesian", cartesian ? "Cartesian" : "cylindrical"));
+}
 
 double positive_attribute(const H5File& f, const std::string& name) {
   const double v = f.read_double(name);
@@ -74,8 +90,9 @@ std::vector<Vec2> read_points(const std::string& path) {
   if (path.empty()) return {};
   const H5File f = H5File::open_read(path);
   const Array2D a = f.read_2d("/points");
-  if (a.cols != 2)
-    throw InputError(fmt::format("{}: dataset '/points' has shape [{}][{}], expected [n][2]", path, a.rows, a.cols));
+  if (a.cols != 2 || a.rows == 0)
+    throw InputError(fmt::format("{}: dataset '/points' has shape [{}][{}], expected [n][2] with n >= 1", path,
+                                 a.rows, a.cols));
   std::vector<Vec2> pts(a.rows);
   for (std::size_t n = 0; n < a.rows; ++n) pts[n] = {a.data[2 * n], a.data[2 * n + 1]};
   return pts;
@@ -115,6 +132,9 @@ SolverConfig polar_config(const PotentialArgs& args, const CylindricalGrid& grid
 
 SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5File& in,
                            const std::vector<std::size_t>& shape) {
+  refuse_other_grid_options(args, kind);
+  if (!(std::isfinite(args.softening) && args.softening >= 0))
+    throw InputError(fmt::format("--softening {} must be finite and not negative", args.softening));
   SolverConfig c = args.config;
   if (kind == SolverKind::cartesian) {
     const CartesianGrid grid{static_cast<int>(shape[1]), static_cast<int>(shape[0]), finite_attribute(in, "x0"),
@@ -126,6 +146,7 @@ SolverConfig solver_config(const PotentialArgs& args, SolverKind kind, const H5F
     CylindricalOptions& o = c.cylindrical;
     o.softening = args.softening;
     o.threads = args.threads;
+    if (args.omega_option->count() > 0) o.omega = args.omega;
     o.control.start = args.cold ? StartMode::cold : StartMode::warm;
 #ifdef DISKGRAV_HAVE_MPI
     if (world().distributed() && args.names.method != "polar")
@@ -217,7 +238,7 @@ Backend cylindrical_backend(const PotentialArgs& args, const SolverConfig& confi
     f.attribute("zmax", cyl->domain().zmax());
     f.attribute("multipole_order", static_cast<std::int64_t>(s.multipole_order));
     f.attribute("method", std::string(solve_method_name(cyl->control().method)));
-    f.attribute("sor_omega", s.omega > 0 ? s.omega : cyl->omega(0));
+    f.attribute("sor_omega", s.omega.value_or(cyl->omega(0)));
     f.attribute("softening", s.softening);
     f.attribute("budget", static_cast<std::int64_t>(cyl->control().budget));
     f.attribute("tol", cyl->control().tol);
@@ -352,6 +373,7 @@ void write_results(const PotentialArgs& args, const Backend& backend, const std:
 void run_potential(const PotentialArgs& args) {
   // 1. Everything the run needs, checked before any work (on every rank alike: they read the same
   // files; what only rank 0 does, such as the output folder check, it shares through on_root).
+  require_distinct_output(args.output, {{"--input", args.input}, {"--sample", args.sample}});
   const H5File in = H5File::open_read(args.input);
   const SolverKind kind = grid_kind(in, args.input);
   const std::vector<std::size_t> shape = density_shape(in);
@@ -395,30 +417,41 @@ void add_potential_command(CLI::App& app) {
   cmd->add_flag("--verbose", args->verbose,
                 "print the solve's phases, a median of 5 Cartesian solves (serially against the bare FFTW pair) "
                 "and the peak resident memory (per rank under mpirun)");
-  cmd->add_option("--transform", args->transform,
+  args->cartesian_only.push_back(cmd->add_option("--transform", args->transform,
                   "distributed Cartesian transform: fftw-mpi (FFTW's own 2D MPI plans) or half (only the data-carrying "
                   "half through each transpose, measured faster: docs/mpi.md); default half under mpirun with more than "
-                  "one rank; given with one rank it runs the distributed solver there too");
+                  "one rank; given with one rank it runs the distributed solver there too"));
   auto* cart = "Cartesian grids";
-  cmd->add_option("--kernel", args->names.kernel, "paper, cell-average, integrated, lattice, softened")
-      ->capture_default_str()->group(cart);
-  cmd->add_option("--accel", args->names.accel, "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
-      ->capture_default_str()->group(cart);
-  cmd->add_option("--precision", args->names.precision, "transforms in double (fftw) or single (fftwf) precision")
-      ->capture_default_str()->group(cart);
+  auto& cart_only = args->cartesian_only;
+  cart_only.push_back(cmd->add_option("--kernel", args->names.kernel, "paper, cell-average, integrated, lattice, softened")
+                          ->capture_default_str()->group(cart));
+  cart_only.push_back(cmd->add_option("--accel", args->names.accel,
+                                      "accelerations by finite differences of Phi (fd) or force kernels (kernel)")
+                          ->capture_default_str()->group(cart));
+  cart_only.push_back(cmd->add_option("--precision", args->names.precision,
+                                      "transforms in double (fftw) or single (fftwf) precision")
+                          ->capture_default_str()->group(cart));
   auto* cyl = "Cylindrical grids";
-  cmd->add_option("--nz", args->config.cylindrical.nz, "cells above the plane (default: zmax / hr)")->group(cyl);
-  cmd->add_option("--zmax", args->config.cylindrical.zmax, "cylinder height (default: its radius nr hr)")->group(cyl);
-  cmd->add_option("--multipole-order", args->config.cylindrical.multipole_order, "order of the boundary's multipole expansion")
-      ->capture_default_str()->group(cyl);
-  cmd->add_option("--omega", args->config.cylindrical.omega, "SOR over-relaxation in (0, 2) (default: each harmonic's optimum)")
-      ->group(cyl);
-  cmd->add_option("--tol", args->config.cylindrical.control.tol, "relative residual to stop at")->capture_default_str()->group(cyl);
-  cmd->add_option("--max-iter", args->config.cylindrical.control.max_iter, "sweeps per harmonic before the solve fails")
-      ->capture_default_str()->group(cyl);
-  cmd->add_option("--budget", args->config.cylindrical.control.budget, "fixed-budget mode: exactly this many sweeps, never fails")->group(cyl);
-  cmd->add_option("--method", args->names.method, "sor, direct, or polar (the polar convolution solver on the same in-plane cells)")->capture_default_str()->group(cyl);
-  cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl);
+  auto& cyl_only = args->cylindrical_only;
+  CylindricalOptions& o = args->config.cylindrical;
+  const std::string sweeps = fmt::format("{}", SolveControl::max_sweeps);
+  cyl_only.push_back(cmd->add_option("--nz", o.nz, "cells above the plane (default: zmax / hr)")->group(cyl));
+  cyl_only.push_back(cmd->add_option("--zmax", o.zmax, "cylinder height (default: its radius nr hr)")->group(cyl));
+  cyl_only.push_back(cmd->add_option("--multipole-order", o.multipole_order, "order of the boundary's multipole expansion")
+                         ->capture_default_str()->group(cyl));
+  args->omega_option = cmd->add_option("--omega", args->omega,
+                                       "SOR over-relaxation in (0, 2) (not given: each harmonic's optimum)")->group(cyl);
+  cyl_only.push_back(args->omega_option);
+  cyl_only.push_back(cmd->add_option("--tol", o.control.tol, "relative residual to stop at, in (0, 1)")
+                         ->capture_default_str()->group(cyl));
+  cyl_only.push_back(cmd->add_option("--max-iter", o.control.max_iter,
+                                     "sweeps per harmonic before the solve fails, 1 .. " + sweeps)
+                         ->capture_default_str()->group(cyl));
+  cyl_only.push_back(cmd->add_option("--budget", o.control.budget,
+                                     "fixed-budget mode: exactly this many sweeps (1 .. " + sweeps + "), never fails")
+                         ->group(cyl));
+  cyl_only.push_back(cmd->add_option("--method", args->names.method, "sor, direct, or polar (the polar convolution solver on the same in-plane cells)")->capture_default_str()->group(cyl));
+  cyl_only.push_back(cmd->add_flag("--cold", args->cold, "start from zero (a single solve starts cold anyway)")->group(cyl));
   cmd->callback([args] { run_potential(*args); });
 }
 

@@ -33,6 +33,7 @@ if(DISKGRAV_TESTS)
   diskgrav_add_gtest(sph_tests
     SOURCES tests/test_kernel.cpp tests/test_scene.cpp tests/test_sod.cpp tests/test_gravity_coupling.cpp
             tests/test_disk.cpp tests/test_glass.cpp tests/test_hydro_forces.cpp tests/test_diagnostics.cpp
+            tests/test_nan_guard.cpp
     LIBS diskgrav_sph diskgrav_validation)
   add_test(NAME sph_wave_growth
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/wave_growth.py $<TARGET_FILE:diskgrav>

@@ -97,8 +97,8 @@ void CylindricalSolver::validate_options() const {
   const int nphi = grid().nphi, nz = domain_.nz;
   if (nphi % 2 != 0)
     throw InputError("nphi = " + std::to_string(nphi) + " must be even (the axis pairs phi with phi + pi)");
-  if (options_.omega != 0 && !(options_.omega > 0 && options_.omega < 2))
-    throw InputError("omega = " + format_number(options_.omega) + " is outside (0, 2) (0: per-harmonic optimum)");
+  if (options_.omega && !(*options_.omega > 0 && *options_.omega < 2))
+    throw InputError("omega = " + format_number(*options_.omega) + " is outside (0, 2), where SOR converges");
   control_.validate();
   if (!(options_.softening >= 0 && options_.softening <= domain_.zc(nz - 1)))
     throw InputError("softening " + format_number(options_.softening) + " must lie in [0, " +
@@ -144,7 +144,7 @@ void CylindricalSolver::build_harmonics() {
     const OmegaEstimate e = estimate_omega(*coefficients_, h.lines.kdiag);
     h.rho_jacobi = e.rho_jacobi;
     h.optimal_omega = e.optimal_omega;
-    h.omega = options_.omega > 0 ? options_.omega : h.optimal_omega;
+    h.omega = options_.omega.value_or(h.optimal_omega);
   }
 }
 
@@ -205,7 +205,7 @@ CylindricalSolver::~CylindricalSolver() = default;
 
 std::string CylindricalSolver::options() const {
   std::string s = "method=" + std::string(solve_method_name(control_.method));
-  s += " omega=" + (options_.omega > 0 ? format_number(options_.omega) : std::string("auto"));
+  s += " omega=" + (options_.omega ? format_number(*options_.omega) : std::string("auto"));
   s += " multipole=" + (options_.exact_boundary ? std::string("exact") : std::to_string(options_.multipole_order));
   s += " nz=" + std::to_string(domain_.nz) + " hz=" + format_number(domain_.hz);
   s += " tol=" + format_number(control_.tol) + " max_iter=" + std::to_string(control_.max_iter);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -131,14 +132,27 @@ void SolverConfig::validate() const {
   if (kind == SolverKind::cartesian) {
     cartesian_grid.validate();
     if (cartesian.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
+    // Cells far from square are no disk grid (and the lattice kernel's Bessel sum overflows past
+    // about 1e7).
+    const double aspect = std::max(cartesian_grid.hx, cartesian_grid.hy) / std::min(cartesian_grid.hx, cartesian_grid.hy);
+    if (!(aspect <= max_cell_aspect))
+      throw InputError(fmt::format("cells of hx = {} by hy = {} have the aspect ratio {:.3g}; at most {} is supported",
+                                   cartesian_grid.hx, cartesian_grid.hy, aspect, max_cell_aspect));
     return;
   }
   const CylindricalOptions& o = cylindrical;
   CylindricalSolver::resolve_domain(cylindrical_grid, o);  // the grid and the vertical domain
   if (o.threads < 0) throw InputError("threads must be 0 (all cores) or positive");
   o.control.validate();
-  if (o.omega != 0 && !(o.omega > 0 && o.omega < 2))
-    throw InputError(fmt::format("omega = {} is outside (0, 2), where SOR converges", o.omega));
+  // A user's solve control: at tol >= 1 the zero start already meets it (0 sweeps, "converged").
+  if (!(o.control.tol < 1))
+    throw InputError(fmt::format("tolerance {} must lie in (0, 1), the residual relative to the density's",
+                                 o.control.tol));
+  if (o.control.max_iter > SolveControl::max_sweeps || o.control.budget > SolveControl::max_sweeps)
+    throw InputError(fmt::format("max_iter = {} and budget = {} may be at most {} sweeps per harmonic",
+                                 o.control.max_iter, o.control.budget, SolveControl::max_sweeps));
+  if (o.omega && !(*o.omega > 0 && *o.omega < 2))  // NaN too
+    throw InputError(fmt::format("omega = {} is outside (0, 2), where SOR converges", *o.omega));
 }
 
 double SolverConfig::kept_radius() const {

@@ -161,7 +161,7 @@ TEST(CylindricalSolver, DefaultOmegaNearScannedOptimum) {
 
 TEST(CylindricalSolver, OmegaOutsideZeroTwoIsRejected) {
   const CylindricalGrid g{16, 16, 1.0 / 16};
-  for (double w : {2.0, 2.5, -0.5, std::nan("")}) {
+  for (double w : {0.0, 2.0, 2.5, -0.5, std::nan("")}) {  // 0 is no sentinel
     auto o = test_options();
     o.omega = w;
     EXPECT_THROW(CylindricalSolver(g, o), InputError) << "omega " << w;

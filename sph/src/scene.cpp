@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -81,31 +82,42 @@ void overlay(toml::table& base, const toml::table& over, const std::string& wher
   }
 }
 
-// The section and leaf of a --set key.
-std::pair<toml::table*, std::string> resolve(toml::table& root, const std::string& key) {
-  if (key == "particles") return {root["particles"].as_table(), "count"};
+// The table and leaf a --set key names, and its dotted path ("run.t_end" for "t_end").
+struct ResolvedKey {
+  toml::table* table;
+  std::string leaf, path;
+};
+
+ResolvedKey resolve(toml::table& root, const std::string& key) {
+  if (key == "particles") return {root["particles"].as_table(), "count", "particles.count"};
   const std::size_t dot = key.rfind('.');
   if (dot != std::string::npos) {
     toml::node* section = root.at_path(key.substr(0, dot)).node();
     const std::string leaf = key.substr(dot + 1);
     if (section && section->is_table() && section->as_table()->get(leaf) && !section->as_table()->get(leaf)->is_table())
-      return {section->as_table(), leaf};
+      return {section->as_table(), leaf, key};
     throw InputError(fmt::format("--set: unknown scene key '{}'", key));
   }
-  std::vector<toml::table*> found;
-  if (root.get(key) && !root.get(key)->is_table()) found.push_back(&root);
+  std::vector<ResolvedKey> found;
+  if (root.get(key) && !root.get(key)->is_table()) found.push_back({&root, key, key});
   for (auto& [k, v] : root)
-    if (v.is_table() && v.as_table()->get(key) && !v.as_table()->get(key)->is_table()) found.push_back(v.as_table());
+    if (v.is_table() && v.as_table()->get(key) && !v.as_table()->get(key)->is_table())
+      found.push_back({v.as_table(), key, std::string(k.str()) + "." + key});
   if (found.empty()) throw InputError(fmt::format("--set: unknown scene key '{}'", key));
   if (found.size() > 1) throw InputError(fmt::format("--set: key '{}' is ambiguous; give its section", key));
-  return {found[0], key};
+  return found[0];
+}
+
+// The key and the value text of "key=value".
+std::pair<std::string, std::string> split_set(const std::string& set) {
+  const std::size_t eq = set.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--set '{}': expected key=value", set));
+  return {set.substr(0, eq), set.substr(eq + 1)};
 }
 
 void apply_set(toml::table& root, const std::string& set) {
-  const std::size_t eq = set.find('=');
-  if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--set '{}': expected key=value", set));
-  const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
-  auto [table, leaf] = resolve(root, key);
+  const auto [key, text] = split_set(set);
+  auto [table, leaf, path] = resolve(root, key);
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + text);
@@ -272,9 +284,10 @@ GravitySection read_gravity(const Reader& r) {
   check_positive("gravity.radius", radius);
   require(mode == "budget" || mode == "tolerance",
           fmt::format("scene: gravity.mode = '{}' (known: budget, tolerance)", mode));
-  require(budget >= 1, "scene: gravity.budget must be at least 1");
-  check_positive("gravity.tolerance", tolerance);
-  require(max_iter >= 1, "scene: gravity.max_iter must be at least 1");
+  const long most = SolveControl::max_sweeps;
+  require(budget >= 1 && budget <= most, fmt::format("scene: gravity.budget = {} must be 1 .. {}", budget, most));
+  require(tolerance > 0 && tolerance < 1, fmt::format("scene: gravity.tolerance = {} must lie in (0, 1)", tolerance));
+  require(max_iter >= 1 && max_iter <= most, fmt::format("scene: gravity.max_iter = {} must be 1 .. {}", max_iter, most));
   GravitySection g;
   if (solver == "none") return g;
   try {
@@ -381,6 +394,9 @@ double Scene::kept_radius() const { return gravity.solver ? gravity.solver->kept
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
   toml::table t = parse_text(default_scene_text(), "default scene");
   if (!path.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+      throw InputError(fmt::format("{}: is not a scene file (a folder or a device)", path));
     std::ifstream in(path);
     if (!in) throw InputError(fmt::format("{}: cannot open scene file", path));
     std::stringstream buffer;
@@ -388,6 +404,16 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     overlay(t, parse_text(buffer.str(), path), path);
   }
   return build(std::move(t), sets);
+}
+
+void check_restart_sets(const std::vector<std::string>& sets) {
+  toml::table t = parse_text(default_scene_text(), "default scene");
+  for (const std::string& set : sets) {
+    const std::string path = resolve(t, split_set(set).first).path;
+    if (!path.starts_with("run.") && !path.starts_with("diagnostics."))
+      throw InputError(fmt::format("--set {}: a restart continues the snapshot's scene; only run.* and "
+                                   "diagnostics.* keys may change (this is {})", set, path));
+  }
 }
 
 Scene scene_from_text(const std::string& text, const std::vector<std::string>& sets) {

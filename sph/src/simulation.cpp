@@ -399,9 +399,11 @@ bool Simulation::step_towards(double target) {
 bool Simulation::drifted(const std::filesystem::path& out, bool landed) {
   const double de = drift_energy(), dl = drift_lz();
   const RunSection& r = scene_.run;
-  if (de <= r.max_energy_drift && dl <= r.max_angmom_drift) return false;
+  // Written so that a NaN drift trips the check (and is named), never passes it.
+  const bool energy = !(de <= r.max_energy_drift), angmom = !(dl <= r.max_angmom_drift);
+  if (!energy && !angmom) return false;
   if (!landed) write_output(out, "snapshot_stop.h5");
-  message_ = de > r.max_energy_drift
+  message_ = energy
                  ? fmt::format("total energy drifted by {:.3g} > run.max_energy_drift = {} at t = {:.6g} "
                                "(set run.ignore_drift=true to go on)", de, r.max_energy_drift, state_.time)
                  : fmt::format("angular momentum drifted by {:.3g} > run.max_angmom_drift = {} at t = {:.6g} "

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "diskgrav/atomic_output.hpp"
 #include "diskgrav/error.hpp"
 #include "diskgrav/h5_file.hpp"
@@ -42,6 +44,22 @@ constexpr CountField count_fields[] = {{"step", &RunState::step},
                                        {"next_output", &RunState::output},
                                        {"rim_clamped_count", &RunState::rim_clamped_count},
                                        {"gravity_iterations", &RunState::gravity_iterations}};
+
+// A restart from a NaN or an infinity would run on with it (a NaN particle counted as lost, the drift
+// NaN): every value read is refused unless finite, naming its dataset or attribute and index.
+void require_finite(const std::filesystem::path& path, const std::string& name, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw InputError(fmt::format("{}: dataset '{}' holds {} at index {}; a restart needs finite values",
+                                   path.string(), name, values[i], i));
+}
+
+double finite_attribute(const H5File& f, const std::string& name) {
+  const double v = f.read_double(name);
+  if (!std::isfinite(v))
+    throw InputError(fmt::format("{}: attribute '{}' is {}; a restart needs finite values", f.path().string(), name, v));
+  return v;
+}
 
 }  // namespace
 
@@ -86,18 +104,23 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
     if ((p.*field.member).size() != n)
       throw InputError(fmt::format("{}: dataset '{}' has {} values, expected {}", path.string(), field.name,
                                    (p.*field.member).size(), n));
+    require_finite(path, field.name, p.*field.member);
   }
   // id is stored as int64; the reader of this layer returns float64, exact below 2^53.
   const std::vector<double> id = f.read_1d("id");
   if (id.size() != n) throw InputError(fmt::format("{}: dataset 'id' has the wrong length", path.string()));
+  require_finite(path, "id", id);
   p.id.assign(id.begin(), id.end());
-  if (f.has_dataset("gravity_warm_state")) s.warm_state = f.read_1d("gravity_warm_state");
-  for (const StateField& sf : state_fields) s.state.*sf.member = f.read_double(sf.name);
+  if (f.has_dataset("gravity_warm_state")) {
+    s.warm_state = f.read_1d("gravity_warm_state");
+    require_finite(path, "gravity_warm_state", s.warm_state);
+  }
+  for (const StateField& sf : state_fields) s.state.*sf.member = finite_attribute(f, sf.name);
   for (const StateField& sf : boundary_fields)
-    if (f.has_attribute(sf.name)) s.state.*sf.member = f.read_double(sf.name);
+    if (f.has_attribute(sf.name)) s.state.*sf.member = finite_attribute(f, sf.name);
   for (const CountField& cf : count_fields) s.state.*cf.member = f.read_int(cf.name);
   for (auto [prefix, t] : {std::pair{"accreted", &s.state.accreted}, {"lost", &s.state.lost}}) {
-    for (const TallyField& tf : tally_fields) t->*tf.member = f.read_double(fmt::format("{}_{}", prefix, tf.name));
+    for (const TallyField& tf : tally_fields) t->*tf.member = finite_attribute(f, fmt::format("{}_{}", prefix, tf.name));
     t->count = f.read_int(fmt::format("{}_count", prefix));
   }
   s.scene_name = f.read_string("scene");

@@ -7,6 +7,7 @@
 #pragma once
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -47,8 +48,13 @@ struct SolveControl {
   double tol = 1e-8;      // tolerance mode: stop at ||b - A x|| / ||b|| <= tol over all harmonics
   long max_iter = 20000;  // tolerance mode: sweeps per harmonic before the solve fails (SolveError)
   long budget = 0;        // > 0: fixed-budget mode, exactly this many sweeps per harmonic, never fails
+  // The most sweeps per harmonic a user may ask for (max_iter, budget; SolverConfig::validate): far
+  // beyond what any grid that fits in memory needs, so a larger number is a typo that runs for ever.
+  static constexpr long max_sweeps = 1'000'000;
 
-  // Throws InputError for a non-positive or non-finite tolerance, max_iter < 1 or budget < 0.
+  // Throws InputError for a non-positive or non-finite tolerance, max_iter < 1 or budget < 0. (The
+  // studies set tolerances relative to a harmonic's own residual, above 1; a user's must lie in
+  // (0, 1): SolverConfig::validate.)
   void validate() const;
 };
 
@@ -60,7 +66,8 @@ struct CylindricalOptions {
   double zmax = 0;
   double hz = 0;
   int multipole_order = 2;  // 2: MacCullagh (monopole + quadrupole)
-  double omega = 0;         // SOR over-relaxation for every harmonic; 0: each its optimal estimate
+  // SOR over-relaxation for every harmonic, in (0, 2); none given: each harmonic its optimal estimate.
+  std::optional<double> omega;
   SolveControl control;
   // Phi is read at z = softening: exactly the thin-disk potential softened as 1/sqrt(r^2 + eps^2).
   double softening = 0;

@@ -37,6 +37,9 @@ struct SolverNames {
 };
 
 struct SolverConfig {
+  // The largest ratio of a Cartesian cell's sides, max(hx, hy) / min(hx, hy), validate() accepts.
+  static constexpr double max_cell_aspect = 1000;
+
   SolverKind kind = SolverKind::cartesian;
   // Only the grid and options of `kind` are used.
   CartesianGrid cartesian_grid;
@@ -64,8 +67,10 @@ struct SolverConfig {
   // other backend's names are not looked at; polar: planner). InputError naming the known values.
   void set_names(const SolverNames& names);
 
-  // Throws InputError with one message per bad field: the grid, threads, and for the cylinder the
-  // vertical domain, the solve control and omega. The solvers' constructors check the rest (memory).
+  // Throws InputError with one message per bad field: the grid (Cartesian cells at most max_cell_aspect
+  // from square), threads, and for the cylinder the
+  // vertical domain, the solve control (a tolerance in (0, 1), max_iter and budget at most
+  // SolveControl::max_sweeps) and omega (given: in (0, 2)). The solvers' constructors check the rest (memory).
   void validate() const;
   // The solver's kept_radius() and its nominal cell size (Cartesian max(hx, hy), cylindrical and
   // uniform polar hr, log polar the outer ring's width),

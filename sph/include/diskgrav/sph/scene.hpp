@@ -83,6 +83,9 @@ const std::string& default_scene_text();
 // paths ("particles.count") or a leaf name that is unique across sections ("t_end"); "particles" is
 // short for particles.count. Values are TOML ("[5, 10]", "1e-3", "true"); a bare word is a string.
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets);
+// Refuses (InputError naming the key) a --set that a restart cannot apply: only run.* (times, outputs,
+// step cap, drift bounds) and diagnostics.* keys; the rest is the snapshot's state.
+void check_restart_sets(const std::vector<std::string>& sets);
 // The same from scene text already merged (a snapshot's), with further overrides.
 Scene scene_from_text(const std::string& text, const std::vector<std::string>& sets);
 
