@@ -1,6 +1,8 @@
 // Memory queries from /proc: available memory before allocating, peak resident set for reports.
 #include "diskgrav/memory.hpp"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -27,7 +29,17 @@ std::size_t proc_kb(const char* file, const std::string& key) {
 }
 }  // namespace
 
-std::size_t available_memory_bytes() { return proc_kb("/proc/meminfo", "MemAvailable:"); }
+std::size_t available_memory_bytes() {
+  std::size_t available = proc_kb("/proc/meminfo", "MemAvailable:");
+  // An address-space limit (ulimit -v) leaves less: what it allows beyond what is mapped already.
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const std::size_t cap = static_cast<std::size_t>(limit.rlim_cur), mapped = proc_kb("/proc/self/status", "VmSize:");
+    const std::size_t left = cap > mapped ? cap - mapped : 1;  // 1, not 0: 0 reads as "unknown"
+    if (available == 0 || left < available) available = left;
+  }
+  return available;
+}
 std::size_t peak_rss_bytes() { return proc_kb("/proc/self/status", "VmHWM:"); }
 
 std::string format_bytes(std::size_t bytes) {

@@ -5,7 +5,8 @@
 
 namespace diskgrav {
 
-// MemAvailable from /proc/meminfo, in bytes (0 if unknown).
+// MemAvailable from /proc/meminfo, or less under an address-space limit (ulimit -v), in bytes (0 if
+// unknown).
 std::size_t available_memory_bytes();
 // VmHWM, the peak resident set of this process so far, in bytes.
 std::size_t peak_rss_bytes();
