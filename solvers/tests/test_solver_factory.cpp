@@ -75,7 +75,7 @@ TEST(SolverFactory, RefusesBadFieldsByName) {
   SolverConfig c = SolverConfig::cylinder(1.0, 0.0625, 16, quick_cylindrical());
   c.cylindrical.omega = 2.0;
   EXPECT_NE(input_error([&] { c.validate(); }).find("omega"), std::string::npos);
-  c.cylindrical.omega = 0;
+  c.cylindrical.omega.reset();  // not given: each harmonic's optimum
   c.cylindrical.control.tol = 0;
   EXPECT_NE(input_error([&] { c.validate(); }).find("tolerance"), std::string::npos);
   c.cylindrical.control.tol = 1e-8;
@@ -115,4 +115,37 @@ TEST(SolverFactory, PolarKindOnBothGrids) {
   bad = uniform;
   bad.polar_grid.nphi = 15;
   EXPECT_NE(input_error([&] { bad.validate(); }).find("nphi"), std::string::npos);
+}
+
+// A user's solve control (docs/cli.md "diskgrav potential"): a tolerance in (0, 1), at most
+// SolveControl::max_sweeps sweeps in either mode, omega given in (0, 2) with no sentinel (NaN refused
+// too), and Cartesian cells at most max_cell_aspect from square.
+TEST(SolverFactory, RefusesTheSolveControlOutsideItsStatedRanges) {
+  const SolverConfig good = SolverConfig::cylinder(1.0, 0.0625, 16, quick_cylindrical());
+  EXPECT_NO_THROW(good.validate());
+  for (double tol : {1.0, 10.0, std::nan(""), double(INFINITY)}) {
+    SolverConfig c = good;
+    c.cylindrical.control.tol = tol;
+    EXPECT_NE(input_error([&] { c.validate(); }).find("tolerance"), std::string::npos) << tol;
+  }
+  SolverConfig c = good;
+  c.cylindrical.control.budget = SolveControl::max_sweeps;
+  EXPECT_NO_THROW(c.validate());
+  c.cylindrical.control.budget = SolveControl::max_sweeps + 1;
+  EXPECT_NE(input_error([&] { c.validate(); }).find("at most 1000000"), std::string::npos);
+  c = good;
+  c.cylindrical.control.max_iter = 1'000'000'000'000;
+  EXPECT_NE(input_error([&] { c.validate(); }).find("at most 1000000"), std::string::npos);
+  for (double w : {0.0, 2.0, std::nan("")}) {
+    c = good;
+    c.cylindrical.omega = w;
+    EXPECT_NE(input_error([&] { c.validate(); }).find("omega"), std::string::npos) << w;
+  }
+  c = good;
+  c.cylindrical.omega = 1.5;
+  EXPECT_NO_THROW(c.validate());
+  const CartesianGrid wide{16, 16, -8e6, -0.4, 1e6, 0.05};
+  EXPECT_NE(input_error([&] { SolverConfig::of_grid(wide).validate(); }).find("aspect ratio"), std::string::npos);
+  const CartesianGrid fine{16, 16, -1.6, -0.8, 0.2, 0.1};
+  EXPECT_NO_THROW(SolverConfig::of_grid(fine).validate());
 }
