@@ -43,3 +43,28 @@ endif()
 if(DISKGRAV_TESTS)
   target_compile_definitions(sph_tests PRIVATE DISKGRAV_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 endif()
+
+# Fuzzing the scene reader (sph/fuzz/): the target replayed over its seed corpus (scenes/*.toml, some
+# with --set items; make_corpus.py) and the regression inputs in every test build, and built for
+# libFuzzer (clang-14, -fsanitize=fuzzer,address,undefined) with DISKGRAV_FUZZ=ON. The libFuzzer build
+# compiles the scene sources itself, so that the fuzzer's coverage and the sanitizers reach them:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DDISKGRAV_FUZZ=ON
+#   cmake --build build-fuzz --target fuzz_scene_reader
+#   build-fuzz/sph/fuzz_scene_reader -max_total_time=60 NEW_CORPUS sph/fuzz/corpus/scene
+if(DISKGRAV_TESTS)
+  add_executable(sph_fuzz_replay fuzz/replay_main.cpp fuzz/fuzz_scene_reader.cpp)
+  target_link_libraries(sph_fuzz_replay PRIVATE diskgrav_sph)
+  add_test(NAME sph_fuzz_replay_scene
+           COMMAND sph_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/scene
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/scene)
+  set_tests_properties(sph_fuzz_replay_scene PROPERTIES TIMEOUT 60)
+endif()
+if(DISKGRAV_FUZZ)
+  add_executable(fuzz_scene_reader fuzz/fuzz_scene_reader.cpp src/scene.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+  target_link_libraries(fuzz_scene_reader PRIVATE diskgrav_sph fmt::fmt)
+  if(TARGET tomlplusplus::tomlplusplus)
+    target_link_libraries(fuzz_scene_reader PRIVATE tomlplusplus::tomlplusplus)
+  endif()
+  target_compile_options(fuzz_scene_reader PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(fuzz_scene_reader PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
