@@ -10,6 +10,7 @@
 #include <string>
 
 #include "diskgrav/error.hpp"
+#include "diskgrav/sph/gravity_coupling.hpp"
 #include "diskgrav/sph/scene.hpp"
 #include "diskgrav/sph/simulation.hpp"
 #include "diskgrav/sph/snapshot.hpp"
@@ -98,4 +99,25 @@ TEST(NanGuard, RestartSetsOnlyRunAndDiagnosticsKeys) {
       EXPECT_NE(std::string(e.what()).find("only run.* and diagnostics.*"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(NanGuard, ParticleAtANonFinitePositionFailsTheRunInsteadOfCountingAsLost) {
+  GravityCoupling coupling(nullptr, 1.0, 0.05);
+  Particles p;
+  p.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.x[i] = 0.5;
+    p.m[i] = 1;
+    p.id[i] = static_cast<std::int64_t>(10 + i);
+  }
+  p.y[1] = not_a_number;
+  Tally accreted, lost;
+  try {
+    coupling.remove(p, accreted, lost, [](std::size_t) { return 0.0; });
+    ADD_FAILURE() << "a NaN particle was removed as lost";
+  } catch (const SolveError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 1 (id 11)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(lost.count, 0);
+  EXPECT_EQ(p.size(), 3u);
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "diskgrav/error.hpp"
 #include "diskgrav/gravity_solver.hpp"
 #include "diskgrav/sph/particles.hpp"
 #include "diskgrav/sph/phase_timers.hpp"
@@ -42,7 +43,8 @@ class GravityCoupling {
   double cell_size(double x, double y) const;
 
   // Removes particles inside the accretion radius (into `accreted`) or outside the kept region (into
-  // `lost`). specific_energy(i) gives u_i for the energy tally. Returns the number removed.
+  // `lost`). specific_energy(i) gives u_i for the energy tally. Returns the number removed. A particle
+  // at a non-finite position is no lost particle but a failed run: SolveError naming it.
   template <class SpecificEnergy>
   std::size_t remove(Particles& p, Tally& accreted, Tally& lost, SpecificEnergy&& u);
 
@@ -67,6 +69,9 @@ std::size_t GravityCoupling::remove(Particles& p, Tally& accreted, Tally& lost, 
   std::size_t removed = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r2 = p.x[i] * p.x[i] + p.y[i] * p.y[i];
+    if (!std::isfinite(r2))
+      throw SolveError("particle " + std::to_string(i) + " (id " + std::to_string(p.id[i]) + ") is at x = " +
+                       std::to_string(p.x[i]) + ", y = " + std::to_string(p.y[i]) + ": the run has failed");
     Tally* t = r2 < accretion_radius_ * accretion_radius_ ? &accreted : (inside(p.x[i], p.y[i]) ? nullptr : &lost);
     if (!t) continue;
     tally(p, i, u(i), *t);
