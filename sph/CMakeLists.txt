@@ -52,7 +52,7 @@ endif()
 #   cmake --build build-fuzz --target fuzz_scene_reader
 #   build-fuzz/sph/fuzz_scene_reader -max_total_time=60 NEW_CORPUS sph/fuzz/corpus/scene
 if(DISKGRAV_TESTS)
-  add_executable(sph_fuzz_replay fuzz/replay_main.cpp fuzz/fuzz_scene_reader.cpp)
+  add_executable(sph_fuzz_replay ${PROJECT_SOURCE_DIR}/io/fuzz/replay_main.cpp fuzz/fuzz_scene_reader.cpp)
   target_link_libraries(sph_fuzz_replay PRIVATE diskgrav_sph)
   add_test(NAME sph_fuzz_replay_scene
            COMMAND sph_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/scene

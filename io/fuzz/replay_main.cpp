@@ -1,6 +1,6 @@
-// Replays fuzz inputs through the fuzz target built normally (no libFuzzer): every file in the folders
-// given, the seed corpus and the regression inputs the fuzzer once found. A CTest (io_fuzz_replay):
-// any crash or uncaught exception fails it.
+// Replays fuzz inputs through a fuzz target built normally (no libFuzzer): every file in the folders
+// given, the seed corpus and the regression inputs the fuzzer once found. Shared by the CTests
+// io_fuzz_replay_density and sph_fuzz_replay_scene: any crash or uncaught exception fails them.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>

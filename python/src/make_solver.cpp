@@ -16,8 +16,9 @@ void bind_make_solver(py::module_& m) {
         switch (parse_solver_kind(kind)) {  // ValueError naming the known kinds
           case SolverKind::cartesian: return module.attr("CartesianSolver")(**options);
           case SolverKind::cylindrical: return module.attr("CylindricalSolver")(**options);
+          case SolverKind::polar: break;  // no Python class yet: refused below by name
         }
-        throw InputError("unknown solver '" + kind + "'");
+        throw InputError("solver '" + kind + "' is not in the Python module yet (use the program)");
       },
       py::arg("kind"), R"doc(
 A solver of the named kind, as the program's ``--solver`` names it: "cartesian" (CartesianSolver)

@@ -23,13 +23,12 @@ std::unique_ptr<GravitySolver> build_cartesian(const CartesianArgs& a) {
 }
 
 std::unique_ptr<GravitySolver> build_cylindrical(const CylindricalArgs& a) {
-  // None is each harmonic's optimum; an explicit 0 is no over-relaxation factor at all.
-  if (a.omega && *a.omega == 0) throw InputError("omega = 0 is outside (0, 2), where SOR converges");
+  // None is each harmonic's optimum; a value given must lie in (0, 2) (the factory's check).
   CylindricalOptions o;
   o.nz = a.nz.value_or(0);
   o.zmax = a.zmax.value_or(0.0);
   o.multipole_order = a.multipole_order;
-  o.omega = a.omega.value_or(0.0);
+  o.omega = a.omega;
   o.softening = a.softening.value_or(0.0);
   o.threads = a.threads;
   o.control.start = StartMode::warm;  // warm starts across calls, as a time-stepping caller wants
