@@ -23,6 +23,7 @@ pybind11_add_module(diskgrav_python MODULE NO_EXTRAS  # NO_EXTRAS: no LTO (the l
   src/solver_options.cpp
   src/cartesian.cpp
   src/cylindrical.cpp
+  src/polar.cpp
   src/disks.cpp
   src/make_solver.cpp
 )

@@ -12,9 +12,12 @@ The C++ solvers of the diskgrav suite, without files in between:
     CylindricalSolver(nr, nphi, hr, *, nz=None, zmax=None, method="direct", ...)
         The cylindrical (angular FFT + direct or SOR) solver on [nphi][nr] arrays, warm-started across
         solves, with the iterations and residual of the last solve.
+    PolarSolver(nr, nphi, hr=None, *, spacing="uniform", r0=None, r1=None, kernel="cell", ...)
+        The polar convolution solver (exact cell-integrated kernel, open boundary) on [nphi][nr]
+        arrays, on the cylindrical solver's uniform cells or on a log-polar grid from r0 to r1.
     make_solver(kind, **options)
-        The solver of a kind the program's --solver names ("cartesian", "cylindrical"), built with
-        that class's keyword options.
+        The solver of a kind the library's factory names ("cartesian", "cylindrical", "polar"),
+        built with that class's keyword options.
     disks.make(name)
         An analytic disk with exact .sigma(x, y), .phi(x, y), .accel(x, y) for accuracy checks.
 
@@ -25,9 +28,10 @@ cannot be trusted raises RuntimeError. The GIL is released while solvers plan an
 in different Python threads run in parallel (each with its own `threads`).
 
 Grids: Cartesian cell (j, i) has its centre at (x0 + (i + 1/2) hx, y0 + (j + 1/2) hy); cylindrical
-cell (k, i) at r = (i + 1/2) hr, phi = (k + 1/2) 2 pi / nphi (docs/file-formats.md "Array order").
+cell (k, i) at r = (i + 1/2) hr, phi = (k + 1/2) 2 pi / nphi (docs/file-formats.md "Array order"); a
+polar solver's cell (k, i) at its .r[i], .angle[k] (docs/polar-solver.md "Grids").
 """
 from . import disks
-from ._diskgrav import CartesianSolver, CylindricalSolver, make_solver, potential
+from ._diskgrav import CartesianSolver, CylindricalSolver, PolarSolver, make_solver, potential
 
-__all__ = ["potential", "CartesianSolver", "CylindricalSolver", "make_solver", "disks"]
+__all__ = ["potential", "CartesianSolver", "CylindricalSolver", "PolarSolver", "make_solver", "disks"]

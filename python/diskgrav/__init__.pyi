@@ -18,7 +18,7 @@ def potential(sigma: ArrayLike, hx: float, hy: Optional[float] = None, *, x0: fl
     """Phi of a Cartesian density [ny][nx] in one call, as `diskgrav potential` computes it."""
 
 class _Solver:
-    """What CartesianSolver and CylindricalSolver share."""
+    """What CartesianSolver, CylindricalSolver and PolarSolver share."""
     def solve(self, sigma: Optional[ArrayLike], out: Optional[Array] = None) -> Array:
         """Load sigma (None: the last deposit), solve, return Phi (a copy, or out)."""
     def accelerations(self, out: Optional[Sequence[Array]] = None) -> tuple[Array, Array]:
@@ -94,10 +94,47 @@ class CylindricalSolver(_Solver):
     def reset(self) -> None:
         """Forget the warm state."""
 
+class PolarSolver(_Solver):
+    """The polar convolution solver on [nphi][nr] arrays: uniform (hr) or log-polar (r0 to r1) rings."""
+    def __init__(self, nr: int, nphi: int, hr: Optional[float] = None, *,
+                 spacing: Literal["uniform", "log"] = "uniform", r0: Optional[float] = None,
+                 r1: Optional[float] = None, kernel: Literal["cell", "plummer-rr", "plummer"] = "cell",
+                 softening: Optional[float] = None, inner: Literal["excluded", "point-mass"] = "excluded",
+                 threads: int = 1, planner: Planner = "measure") -> None: ...
+    @property
+    def nr(self) -> int: ...
+    @property
+    def nphi(self) -> int: ...
+    @property
+    def spacing(self) -> str: ...
+    @property
+    def hr(self) -> Optional[float]:
+        """Radial spacing of the uniform grid (None on the log grid)."""
+    @property
+    def q(self) -> Optional[float]:
+        """Ratio of the log grid's successive ring edges (None on the uniform grid)."""
+    @property
+    def r0(self) -> float:
+        """Inner edge of the grid (0 on the uniform grid)."""
+    @property
+    def r1(self) -> float:
+        """Outer edge of the grid."""
+    @property
+    def r(self) -> Array:
+        """Radii of the target points (nr values)."""
+    @property
+    def angle(self) -> Array:
+        """Angles of the cell centres (nphi values)."""
+    @property
+    def central_mass(self) -> float:
+        """The log grid's mass inside r0 held as a central point mass."""
+
 @overload
 def make_solver(kind: Literal["cartesian"], **options: Any) -> CartesianSolver: ...
 @overload
 def make_solver(kind: Literal["cylindrical"], **options: Any) -> CylindricalSolver: ...
 @overload
-def make_solver(kind: str, **options: Any) -> Union[CartesianSolver, CylindricalSolver]:
-    """The solver of the kind the program's --solver names, built with that class's keyword options."""
+def make_solver(kind: Literal["polar"], **options: Any) -> PolarSolver: ...
+@overload
+def make_solver(kind: str, **options: Any) -> Union[CartesianSolver, CylindricalSolver, PolarSolver]:
+    """The solver of the kind the library's factory names, built with that class's keyword options."""

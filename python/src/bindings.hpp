@@ -9,6 +9,7 @@ namespace py = pybind11;
 void bind_solver(py::module_& m);       // solver.cpp: the shared base _Solver
 void bind_cartesian(py::module_& m);    // cartesian.cpp: CartesianSolver, potential()
 void bind_cylindrical(py::module_& m);  // cylindrical.cpp: CylindricalSolver
+void bind_polar(py::module_& m);        // polar.cpp: PolarSolver
 void bind_disks(py::module_& m);        // disks.cpp: the submodule disks
 void bind_make_solver(py::module_& m);  // make_solver.cpp: make_solver(kind, **options)
 

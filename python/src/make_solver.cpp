@@ -16,13 +16,13 @@ void bind_make_solver(py::module_& m) {
         switch (parse_solver_kind(kind)) {  // ValueError naming the known kinds
           case SolverKind::cartesian: return module.attr("CartesianSolver")(**options);
           case SolverKind::cylindrical: return module.attr("CylindricalSolver")(**options);
-          case SolverKind::polar: break;  // no Python class yet: refused below by name
+          case SolverKind::polar: return module.attr("PolarSolver")(**options);
         }
-        throw InputError("solver '" + kind + "' is not in the Python module yet (use the program)");
+        throw InputError("solver '" + kind + "' is not in the Python module");  // a kind added to the library only
       },
       py::arg("kind"), R"doc(
-A solver of the named kind, as the program's ``--solver`` names it: "cartesian" (CartesianSolver)
-or "cylindrical" (CylindricalSolver). The keyword options are that class's constructor arguments,
+A solver of the named kind, as the library's factory names it: "cartesian" (CartesianSolver),
+"cylindrical" (CylindricalSolver) or "polar" (PolarSolver). The keyword options are that class's constructor arguments,
 e.g. make_solver("cylindrical", nr=64, nphi=128, hr=1/32, method="sor"). ValueError for an
 unknown kind (naming the known ones) or a bad option, with the program's message.)doc");
 }

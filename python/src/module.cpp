@@ -21,6 +21,7 @@ PYBIND11_MODULE(_diskgrav, m) {
   diskgrav::python::bind_solver(m);
   diskgrav::python::bind_cartesian(m);
   diskgrav::python::bind_cylindrical(m);
+  diskgrav::python::bind_polar(m);
   diskgrav::python::bind_disks(m);
   diskgrav::python::bind_make_solver(m);
 }

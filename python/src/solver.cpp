@@ -102,12 +102,12 @@ py::tuple Solver::interpolate(const py::handle& x, const py::handle& y) {
 namespace diskgrav::python {
 
 void bind_solver(py::module_& m) {
-  py::class_<Solver>(m, "_Solver", "What CartesianSolver and CylindricalSolver share (not made directly).")
+  py::class_<Solver>(m, "_Solver", "What CartesianSolver, CylindricalSolver and PolarSolver share (not made directly).")
       .def("solve", &Solver::solve, py::arg("sigma"), py::arg("out") = py::none(), R"doc(
 Load ``sigma`` and solve for the in-plane potential Phi (G = 1, Phi < 0).
 
 sigma: the surface density on the solver's cells, shape ``solver.shape`` (Cartesian [ny][nx],
-  cylindrical [nphi][nr]), finite and non-negative. A C-contiguous float64 array is read in place;
+  cylindrical and polar [nphi][nr]), finite and non-negative. A C-contiguous float64 array is read in place;
   any other dtype or layout is converted once into a temporary float64 array. ``None`` solves the
   particles of the last ``deposit()``.
 out: None (a new array is returned) or a writable C-contiguous float64 array of ``solver.shape``
@@ -119,7 +119,7 @@ RuntimeError when the solve cannot be trusted (a non-finite result, SOR not conv
 The GIL is released during the solve.)doc")
       .def("accelerations", &Solver::accelerations, py::arg("out") = py::none(), R"doc(
 The acceleration g = -grad Phi on the cells from the last solve: (gx, gy) on a Cartesian grid,
-(gr, gphi) on a cylindrical one, as new arrays or into ``out = (a, b)``. RuntimeError before a solve.)doc")
+(gr, gphi) on a cylindrical or polar one, as new arrays or into ``out = (a, b)``. RuntimeError before a solve.)doc")
       .def("deposit", &Solver::deposit, py::arg("x"), py::arg("y"), py::arg("m"), R"doc(
 Cloud-in-cell deposit of particles at (x[n], y[n]) with masses m[n] (one-dimensional, equal lengths);
 ``solve(None)`` then solves it. RuntimeError if mass would land outside the grid.)doc")

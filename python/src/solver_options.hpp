@@ -1,6 +1,7 @@
 // The Python classes' options turned into a library solver, with the program's option names, defaults
-// and checks (app/potential_command.cpp): each builder fills a SolverConfig and calls make_solver
-// (docs/design.md "The solver factory"); no concrete solver class is named here.
+// and checks (app/potential_command.cpp; the polar solver's names from docs/polar-solver.md): each
+// builder fills a SolverConfig and calls make_solver (docs/design.md "The solver factory"); no
+// concrete solver class is named here.
 #pragma once
 #include <memory>
 #include <optional>
@@ -31,8 +32,17 @@ struct CylindricalArgs {
   int threads = 1;
 };
 
+struct PolarArgs {
+  int nr = 0, nphi = 0;
+  std::optional<double> hr, r0, r1, softening;  // hr: uniform grid; r0, r1: log grid
+  std::string spacing = "uniform", kernel = "cell", inner = "excluded", planner = "measure";
+  int threads = 1;
+};
+
 // Throw InputError (ValueError in Python) with the program's message for a bad option.
 std::unique_ptr<GravitySolver> build_cartesian(const CartesianArgs& args);
 std::unique_ptr<GravitySolver> build_cylindrical(const CylindricalArgs& args);
+// Also refuses a length of the other spacing's grid, a softening the cell kernel would ignore.
+std::unique_ptr<GravitySolver> build_polar(const PolarArgs& args);
 
 }  // namespace diskgrav::python

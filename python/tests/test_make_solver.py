@@ -25,7 +25,7 @@ def test_make_solver_builds_each_kind_as_its_class():
 
 
 def test_make_solver_refuses_unknown_kinds_and_options():
-    with pytest.raises(ValueError, match=r"unknown solver 'spectral' \(known: cartesian, cylindrical\)"):
+    with pytest.raises(ValueError, match=r"unknown solver 'spectral' \(known: cartesian, cylindrical, polar\)"):
         diskgrav.make_solver("spectral", nx=8)
     with pytest.raises(ValueError, match="unknown kernel 'gaussian'"):
         diskgrav.make_solver("cartesian", nx=8, ny=8, hx=1.0, hy=1.0, kernel="gaussian")
