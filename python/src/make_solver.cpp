@@ -22,8 +22,9 @@ void bind_make_solver(py::module_& m) {
       },
       py::arg("kind"), R"doc(
 A solver of the named kind, as the library's factory names it: "cartesian" (CartesianSolver),
-"cylindrical" (CylindricalSolver) or "polar" (PolarSolver). The keyword options are that class's constructor arguments,
-e.g. make_solver("cylindrical", nr=64, nphi=128, hr=1/32, method="sor"). ValueError for an
+"cylindrical" (CylindricalSolver) or "polar" (PolarSolver). The keyword options are that class's
+constructor arguments, e.g. make_solver("cylindrical", nr=64, nphi=128, hr=1/32, method="sor") or
+make_solver("polar", nr=64, nphi=128, spacing="log", r0=0.01, r1=1.0). ValueError for an
 unknown kind (naming the known ones) or a bad option, with the program's message.)doc");
 }
 

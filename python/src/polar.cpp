@@ -104,8 +104,9 @@ ValueError for a bad option, with the library's message.)doc")
       .def_property_readonly("r", &PolarPy::radii,
                              "Radii of the target points, where Phi and g are given (nr values).")
       .def_property_readonly("angle", &PolarPy::angles, "Angles of the cell centres (nphi values).")
-      .def_property_readonly("central_mass", &PolarPy::central_mass,
-                             "The log grid's mass inside r0 held as a central point mass (0 unless inner=\"point-mass\").");
+      .def_property_readonly(
+          "central_mass", &PolarPy::central_mass,
+          "The log grid's mass inside r0 held as a central point mass (0 unless inner=\"point-mass\").");
 }
 
 }  // namespace diskgrav::python
