@@ -92,25 +92,10 @@ void CylindricalSolver::interpolate(std::span<const Vec2> points, std::span<doub
   if (phi.size() != points.size() || g.size() != points.size())
     throw std::invalid_argument("interpolate: output spans differ in length from the points");
   const int nr = grid().nr;
+  const RingFields fields{phi_.data(), gr_.data(), gphi_.data(), cos_phi_.data(), sin_phi_.data(), nr};
+  const auto stencil_of = [&](double x, double y) { return cylindrical_cic_stencil(grid(), x, y); };
   const std::size_t np = points.size();
-  std::size_t bad = np;  // the first point outside: its error is raised after the loop
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : bad)
-  for (std::size_t n = 0; n < np; ++n) {
-    const auto s = cylindrical_cic_stencil(grid(), points[n].x, points[n].y);
-    if (!s) {
-      bad = std::min(bad, n);
-      continue;
-    }
-    phi[n] = s->interpolate(phi_.data());
-    Vec2 sum;
-    for (int q = 0; q < 4; ++q) {
-      const std::size_t c = s->cell[q];
-      const int k = static_cast<int>(c / nr);
-      sum.x += s->weight[q] * (gr_[c] * cos_phi_[k] - gphi_[c] * sin_phi_[k]);
-      sum.y += s->weight[q] * (gr_[c] * sin_phi_[k] + gphi_[c] * cos_phi_[k]);
-    }
-    g[n] = sum;
-  }
+  const std::size_t bad = interpolate_ring_fields(stencil_of, fields, points, phi, g, threads_);
   if (bad < np)
     throw InputError("point (" + std::to_string(points[bad].x) + ", " + std::to_string(points[bad].y) +
                      ") lies outside the interpolation region r <= r_{nr-1}");

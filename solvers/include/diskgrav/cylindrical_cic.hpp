@@ -4,7 +4,9 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <algorithm>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "diskgrav/gravity_solver.hpp"
@@ -40,5 +42,41 @@ std::optional<CylindricalStencil> cylindrical_cic_stencil(const CylindricalGrid&
 // or negative mass, SolveError for mass beyond the grid, naming the first bad particle.
 void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView& p, int threads,
                                    std::vector<CylindricalStencil>& out);
+
+// Fields on rings of nr cells (a[k*nr + i]) as the solvers on such grids hold them: Phi, the polar
+// components of g, and each angular row's cos and sin.
+struct RingFields {
+  const double *phi, *gr, *gphi, *cos_phi, *sin_phi;
+  int nr;
+};
+
+// Phi and the Cartesian g at points with the stencils STENCIL_OF(x, y) gives (the deposit's own, so a
+// particle feels no self-force); each cell's (g_r, g_phi) is turned into (g_x, g_y) with that cell's
+// angle, which also keeps the sum right across the axis. Returns the index of the first point without a
+// stencil (outside the grid), or points.size() when all were interpolated.
+template <class StencilOf>
+std::size_t interpolate_ring_fields(const StencilOf& stencil_of, const RingFields& f, std::span<const Vec2> points,
+                                    std::span<double> phi, std::span<Vec2> g, int threads) {
+  const std::size_t np = points.size();
+  std::size_t bad = np;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
+  for (std::size_t n = 0; n < np; ++n) {
+    const std::optional<CylindricalStencil> s = stencil_of(points[n].x, points[n].y);
+    if (!s) {
+      bad = std::min(bad, n);
+      continue;
+    }
+    phi[n] = s->interpolate(f.phi);
+    Vec2 sum;
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t c = s->cell[q];
+      const std::size_t k = c / static_cast<std::size_t>(f.nr);
+      sum.x += s->weight[q] * (f.gr[c] * f.cos_phi[k] - f.gphi[c] * f.sin_phi[k]);
+      sum.y += s->weight[q] * (f.gr[c] * f.sin_phi[k] + f.gphi[c] * f.cos_phi[k]);
+    }
+    g[n] = sum;
+  }
+  return bad;
+}
 
 }  // namespace diskgrav
