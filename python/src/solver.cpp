@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "diskgrav/cartesian_solver.hpp"
 
 namespace diskgrav::python {
 
@@ -14,27 +15,45 @@ Solver::Solver(const Builder& build, FieldShape shape) : shape_(std::move(shape)
 }
 
 py::array_t<double> Solver::solve_and_copy(const InputArray* sigma, py::array_t<double> phi) {
-  double* dst = phi.mutable_data();
-  {
-    py::gil_scoped_release release;
-    const std::lock_guard<std::mutex> lock(busy_);
+  solve_loaded(phi, [&] {
     if (!sigma && !loaded_)
       throw std::invalid_argument("solve(None) solves deposited particles: call deposit(x, y, m) first");
     if (sigma) solver_->load_grid(values(*sigma));
-    loaded_ = false;  // a solve consumes the load (the in-place forward transform)
-    solved_ = accelerated_ = false;
-    report_ = solver_->solve();  // SolveError (RuntimeError) leaves solved_ false
-    solved_ = true;
-    const std::span<const double> p = solver_->phi();
-    std::copy(p.begin(), p.end(), dst);
-  }
+  });
   return phi;
+}
+
+bool Solver::solve_single_in_place(const py::handle& sigma, py::array_t<double>& phi) {
+  using Single = py::array_t<float, py::array::c_style>;
+  auto* single = dynamic_cast<BasicCartesianSolver<float>*>(solver_.get());
+  if (!single || !py::isinstance<Single>(sigma)) return false;
+  const auto s = py::reinterpret_borrow<Single>(sigma);
+  if (s.ndim() != 2 || static_cast<std::size_t>(s.shape(0)) != shape_.rows ||
+      static_cast<std::size_t>(s.shape(1)) != shape_.cols)
+    return false;  // the float64 path names the shape in its error
+  solve_loaded(phi, [&] { single->load_grid(std::span<const float>(s.data(), static_cast<std::size_t>(s.size()))); });
+  return true;
+}
+
+void Solver::solve_loaded(py::array_t<double>& phi, const std::function<void()>& load) {
+  double* dst = phi.mutable_data();
+  py::gil_scoped_release release;
+  const std::lock_guard<std::mutex> lock(busy_);
+  load();
+  loaded_ = false;  // a solve consumes the load (the in-place forward transform)
+  solved_ = accelerated_ = false;
+  report_ = solver_->solve();  // SolveError (RuntimeError) leaves solved_ false
+  solved_ = true;
+  const std::span<const double> p = solver_->phi();
+  std::copy(p.begin(), p.end(), dst);
 }
 
 py::array_t<double> Solver::solve(const py::handle& sigma, const py::object& out) {
   if (sigma.is_none()) return solve_and_copy(nullptr, field_output(out, shape_, "out"));
+  py::array_t<double> phi = field_output(out, shape_, "out");
+  if (solve_single_in_place(sigma, phi)) return phi;
   const InputArray s = field_input(sigma, shape_, "sigma");
-  return solve_and_copy(&s, field_output(out, shape_, "out"));
+  return solve_and_copy(&s, phi);
 }
 
 py::tuple Solver::accelerations(const py::object& out) {
@@ -107,7 +126,8 @@ void bind_solver(py::module_& m) {
 Load ``sigma`` and solve for the in-plane potential Phi (G = 1, Phi < 0).
 
 sigma: the surface density on the solver's cells, shape ``solver.shape`` (Cartesian [ny][nx],
-  cylindrical and polar [nphi][nr]), finite and non-negative. A C-contiguous float64 array is read in place;
+  cylindrical and polar [nphi][nr]), finite and non-negative. A C-contiguous float64 array is read in place, and so is
+  a C-contiguous float32 array by a single-precision Cartesian solver;
   any other dtype or layout is converted once into a temporary float64 array. ``None`` solves the
   particles of the last ``deposit()``.
 out: None (a new array is returned) or a writable C-contiguous float64 array of ``solver.shape``

@@ -17,7 +17,8 @@ class Solver {
   // Runs `build` without the GIL, so that another Python thread can plan or solve meanwhile.
   Solver(const Builder& build, FieldShape shape);
 
-  // Loads sigma (read in place when C-contiguous float64), solves, copies Phi into a new array or
+  // Loads sigma (read in place when C-contiguous float64, or float32 for a single-precision Cartesian
+  // solver), solves, copies Phi into a new array or
   // into `out`. ValueError for a bad array, RuntimeError for a solve that cannot be trusted.
   py::array_t<double> solve(const py::handle& sigma, const py::object& out);
   // The two acceleration components of the last solve, into new arrays or into out = (a, b).
@@ -39,6 +40,11 @@ class Solver {
   // The load (sigma null: the deposit's), the solve and the copy of Phi, without the GIL and under
   // this solver's lock.
   py::array_t<double> solve_and_copy(const InputArray* sigma, py::array_t<double> phi);
+  // The load, solve and copy above for a C-contiguous float32 sigma read in place by a single-precision
+  // Cartesian solver (no widening copy); false (nothing done) for any other array or solver.
+  bool solve_single_in_place(const py::handle& sigma, py::array_t<double>& phi);
+  // Runs `load`, solves and copies Phi into `phi`, without the GIL and under this solver's lock.
+  void solve_loaded(py::array_t<double>& phi, const std::function<void()>& load);
 
   std::unique_ptr<GravitySolver> solver_;
   FieldShape shape_;

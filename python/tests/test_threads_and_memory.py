@@ -97,3 +97,17 @@ def test_a_float64_density_is_read_in_place():
     tracemalloc.stop()
     assert in_place < 64 * 1024
     assert converted >= n * n * 8
+
+
+def test_a_float32_density_is_read_in_place_by_a_single_precision_solver():
+    n = 256
+    s = diskgrav.CartesianSolver(n, n, 1.0 / n, 1.0 / n, precision="single", planner="estimate")
+    sigma32, out = random_density(n, n).astype(np.float32), np.empty((n, n))
+    ref = s.solve(sigma32.astype(np.float64))  # the float64 path: the same values, widened
+    s.solve(sigma32, out=out)
+    tracemalloc.start()
+    s.solve(sigma32, out=out)
+    in_place = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert in_place < 64 * 1024, f"{in_place} bytes allocated: the float32 array was copied"
+    assert np.array_equal(out, ref)  # float32 values load into the float32 transform unchanged

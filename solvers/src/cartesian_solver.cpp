@@ -194,7 +194,8 @@ void BasicCartesianSolver<Real>::load_profile(const DensityField& field) {
 }
 
 template <class Real>
-void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
+template <class In>
+void BasicCartesianSolver<Real>::load_values(std::span<const In> sigma) {
   const std::size_t nx = grid_.nx, ny = grid_.ny;
   if (sigma.size() != grid_.cells())
     throw InputError("density has " + std::to_string(sigma.size()) + " values, the grid " +
@@ -209,6 +210,16 @@ void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
   for (std::size_t j = 0; j < ny; ++j)
     std::copy_n(sigma.data() + j * nx, nx, w + padded(j, 0));
   finish_load();
+}
+
+template <class Real>
+void BasicCartesianSolver<Real>::load_grid(std::span<const double> sigma) {
+  load_values(sigma);
+}
+
+template <class Real>
+void BasicCartesianSolver<Real>::load_grid(std::span<const float> sigma) {
+  load_values(sigma);
 }
 
 template <class Real>

@@ -73,6 +73,8 @@ class BasicCartesianSolver final : public GravitySolver {
 
   void load_profile(const DensityField& field) override;
   void load_grid(std::span<const double> sigma) override;
+  // The same from single-precision values: a float32 caller's array read in place, not widened first.
+  void load_grid(std::span<const float> sigma);
   void deposit(const ParticleView& particles) override;
   double loaded_mass() const override { return mass_; }
 
@@ -88,6 +90,9 @@ class BasicCartesianSolver final : public GravitySolver {
  private:
   // Real index of padded cell (j, i) in the in-place r2c layout (row stride 2 (nx + 1)).
   std::size_t padded(std::size_t j, std::size_t i) const { return j * stride_ + i; }
+  // Checks and copies a density of any floating type into the padded work array (load_grid).
+  template <class In>
+  void load_values(std::span<const In> sigma);
   // Zero the padded buffer outside the physical quadrant, then sum the loaded charges.
   void finish_load();
   void plan_transforms();
