@@ -64,4 +64,11 @@ void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView&
                    std::to_string(p.y[bad]) + ") deposits mass outside the grid (r > r_{nr-1})");
 }
 
+void check_ring_density(std::span<const double> sigma, int nr) {
+  for (std::size_t c = 0; c < sigma.size(); ++c)
+    if (!std::isfinite(sigma[c]) || sigma[c] < 0)
+      throw InputError("density at cell (k=" + std::to_string(c / nr) + ", i=" + std::to_string(c % nr) + ") is " +
+                       std::to_string(sigma[c]) + ": must be finite and non-negative");
+}
+
 }  // namespace diskgrav

@@ -11,15 +11,6 @@
 
 namespace diskgrav {
 
-namespace {
-void check_density(std::span<const double> sigma, int nr) {
-  for (std::size_t c = 0; c < sigma.size(); ++c)
-    if (!std::isfinite(sigma[c]) || sigma[c] < 0)
-      throw InputError("density at cell (k=" + std::to_string(c / nr) + ", i=" + std::to_string(c % nr) + ") is " +
-                       std::to_string(sigma[c]) + ": must be finite and non-negative");
-}
-}  // namespace
-
 Vec2 CylindricalSolver::cell_centre(std::size_t cell) const {
   const int i = static_cast<int>(cell % grid().nr), k = static_cast<int>(cell / grid().nr);
   return {grid().rc(i) * cos_phi_[k], grid().rc(i) * sin_phi_[k]};
@@ -37,7 +28,7 @@ void CylindricalSolver::load_profile(const DensityField& field) {
     for (int i = 0; i < g.nr; ++i)
       s[static_cast<std::size_t>(k) * g.nr + i] =
           field.sector_average(i * g.hr, (i + 1) * g.hr, k * g.hphi(), (k + 1) * g.hphi());
-  check_density(sigma_.span(), g.nr);
+  check_ring_density(sigma_.span(), g.nr);
   finish_load();
 }
 
@@ -46,7 +37,7 @@ void CylindricalSolver::load_grid(std::span<const double> sigma) {
   if (sigma.size() != g.cells())
     throw InputError("density has " + std::to_string(sigma.size()) + " values, the grid " + std::to_string(g.nr) +
                      " x " + std::to_string(g.nphi) + " has " + std::to_string(g.cells()) + " cells");
-  check_density(sigma, g.nr);
+  check_ring_density(sigma, g.nr);
   std::copy(sigma.begin(), sigma.end(), sigma_.data());
   finish_load();
 }

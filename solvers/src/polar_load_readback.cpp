@@ -13,15 +13,6 @@
 
 namespace diskgrav {
 
-namespace {
-void check_density(std::span<const double> sigma, int nr) {
-  for (std::size_t c = 0; c < sigma.size(); ++c)
-    if (!std::isfinite(sigma[c]) || sigma[c] < 0)
-      throw InputError("density at cell (k=" + std::to_string(c / nr) + ", i=" + std::to_string(c % nr) + ") is " +
-                       std::to_string(sigma[c]) + ": must be finite and non-negative");
-}
-}  // namespace
-
 Vec2 PolarSolver::cell_centre(std::size_t cell) const {
   const int i = static_cast<int>(cell % grid_.nr), k = static_cast<int>(cell / grid_.nr);
   return {grid_.rc(i) * cos_phi_[k], grid_.rc(i) * sin_phi_[k]};
@@ -38,7 +29,7 @@ void PolarSolver::load_profile(const DensityField& field) {
     for (int i = 0; i < g.nr; ++i)
       s[static_cast<std::size_t>(k) * g.nr + i] =
           field.sector_average(g.edge(i), g.edge(i + 1), k * g.hphi(), (k + 1) * g.hphi());
-  check_density(sigma_.span(), g.nr);
+  check_ring_density(sigma_.span(), g.nr);
   central_mass_ = g.is_log() && options_.inner == InnerMass::point_mass
                       ? field.sector_average(0, g.r0, 0, 2 * std::numbers::pi) * std::numbers::pi * g.r0 * g.r0
                       : 0.0;
@@ -51,7 +42,7 @@ void PolarSolver::load_grid(std::span<const double> sigma) {
     throw InputError("density has " + std::to_string(sigma.size()) + " values, the polar grid " +
                      std::to_string(grid_.nr) + " x " + std::to_string(grid_.nphi) + " has " +
                      std::to_string(grid_.cells()) + " cells");
-  check_density(sigma, grid_.nr);
+  check_ring_density(sigma, grid_.nr);
   std::copy(sigma.begin(), sigma.end(), sigma_.data());
   central_mass_ = 0;
   finish_load();

@@ -43,6 +43,10 @@ std::optional<CylindricalStencil> cylindrical_cic_stencil(const CylindricalGrid&
 void cylindrical_particle_stencils(const CylindricalGrid& g, const ParticleView& p, int threads,
                                    std::vector<CylindricalStencil>& out);
 
+// InputError naming the first cell (k, i) of a density on rings of nr cells that is not finite and
+// non-negative (the cylindrical and polar solvers' load check).
+void check_ring_density(std::span<const double> sigma, int nr);
+
 // Fields on rings of nr cells (a[k*nr + i]) as the solvers on such grids hold them: Phi, the polar
 // components of g, and each angular row's cos and sin.
 struct RingFields {
